@@ -87,6 +87,8 @@ void run_simulate(const SimulateOptions& o) {
              s.grains, s.steps, s.frames, s.wall_seconds, s.ns_per_grain_step, s.neighbour_builds);
   fmt::print("mean drag |F_D| = {:.4g} N (intruder floor friction {:.4g} N, not included); held fraction {:.3f}\n",
              s.mean_drag, info.intruder_floor_friction, s.mean_held_fraction);
+  fmt::print("awake fraction {:.3f} ({} wake-ups{})\n", s.awake_fraction, s.wakes,
+             scene.speed.sleep ? "" : "; sleeping off");
   fmt::print("run file: {}\n", out.string());
 }
 

@@ -23,7 +23,9 @@ struct PairLaw {
   double beta = 0.0;       // ln(e) / sqrt(ln(e)^2 + pi^2), < 0
   double friction = 0.0;   // Coulomb mu
   double shear_damping_ratio = 0.0;  // sqrt(S_t / S_n) = sqrt(4 G* / E*)
-  bool frictionless() const { return friction == 0.0; }
+  bool frictionless_skip = true;     // skip the tangential work when friction = 0 (SPEC 7)
+  // No tangential work: with mu = 0 the Coulomb limit is 0, so the force and history are 0 anyway.
+  bool frictionless() const { return friction == 0.0 && frictionless_skip; }
 
   // 1/E* = (1-nu_a^2)/E_a + (1-nu_b^2)/E_b; 1/G* = 2(2-nu_a)(1+nu_a)/E_a + 2(2-nu_b)(1+nu_b)/E_b.
   static PairLaw from(const Material& a, const Material& b, double restitution, double friction) {
@@ -92,8 +94,11 @@ inline ContactForce evaluate_contact(const PairLaw& law, const ContactKinematics
   // In 2D xi is along t after the projection, so |xi| = |xi . t| (no square root needed).
   const double elastic = k_t * std::fabs(xi_t);
   const double limit = law.friction * std::fabs(f.normal);
-  if (elastic > limit) {
-    const double scale = limit / elastic;
+  // limit = 0 (mu = 0, or F_n = 0 exactly): Coulomb allows no tangential force at all,
+  // not even the damping term; so a frictionless pair gives the same zero force whether
+  // its tangential work is skipped or done.
+  if (elastic > limit || limit == 0.0) {
+    const double scale = elastic > 0.0 ? limit / elastic : 0.0;
     xi_x *= scale;
     xi_y *= scale;
     f.tangential = -k_t * xi_t * scale;

@@ -19,6 +19,8 @@ struct GrainStore {
   std::vector<double> torque;    // N m
   std::vector<double> cfx, cfy;  // contact force only, N
   std::vector<std::uint8_t> held;  // 1 while static basal friction holds the grain
+  std::vector<std::uint8_t> asleep;  // 1 while the grain sleeps (SPEC 7): not integrated
+  std::vector<std::uint32_t> still_steps;  // consecutive steps the grain has been still
   // per-grain constants read in the hot loop
   std::vector<double> radius;    // m
   std::vector<double> inv_mass;  // 1/kg
@@ -35,6 +37,8 @@ struct GrainStore {
                     &inv_inertia, &angle, &mass, &x_ref, &y_ref})
       v->assign(n, 0.0);
     held.assign(n, 0);
+    asleep.assign(n, 0);
+    still_steps.assign(n, 0);
   }
 };
 

@@ -118,6 +118,9 @@ void NeighbourList::build(GrainStore& g, const WallBox& walls, const IntruderSta
       p.fy[b] = old.fy[a];
       p.torque_i[b] = old.torque_i[a];
       p.torque_j[b] = old.torque_j[a];
+      // Sleeping pairs are not re-evaluated: their recorded forces must survive too.
+      p.normal_force[b] = old.normal_force[a];
+      p.tangential_force[b] = old.tangential_force[a];
       ++a;
       ++b;
     }
@@ -176,6 +179,11 @@ void NeighbourList::build(GrainStore& g, const WallBox& walls, const IntruderSta
     } else {
       bp.history[b] = oldb.history[a];
       bp.touching[b] = oldb.touching[a];
+      bp.fx[b] = oldb.fx[a];
+      bp.fy[b] = oldb.fy[a];
+      bp.torque[b] = oldb.torque[a];
+      bp.normal_force[b] = oldb.normal_force[a];
+      bp.tangential_force[b] = oldb.tangential_force[a];
       ++a;
       ++b;
     }

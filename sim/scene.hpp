@@ -83,6 +83,17 @@ struct Scene {
     double max_overlap = 0.2;           // blow-up: overlap above this fraction of the smaller radius stops the run
   } run;
 
+  // The skips of SPEC 7, each switchable off so `chainscope bench` can measure it.
+  struct Speed {
+    bool sleep = true;            // held, still grains with still neighbours are not integrated
+    double sleep_speed = 1e-5;    // m/s: a held grain is still while |omega| r and |torque| r delay / I stay at or below this
+    double sleep_delay = 0.005;   // s: still this long (and its touching neighbours still) before it falls asleep
+    bool skin_rebuild = true;     // false: rebuild the neighbour list on every step
+    bool frictionless_skip = true;  // false: do the tangential work of frictionless pairs anyway
+    bool basal_skip = true;       // false: evaluate the basal rule even when basal.scale = 0
+    bool frame_skip = true;       // false: record contact forces and build a frame on every step
+  } speed;
+
   struct Output {
     bool frames = true;
     bool contacts = true;

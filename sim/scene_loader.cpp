@@ -166,6 +166,8 @@ const std::vector<SectionKeys>& schema() {
       {"run",
        {"dt", "dt_safety", "duration", "relax_time", "threads", "frame_interval", "drag_interval", "skin",
         "max_overlap"}},
+      {"speed",
+       {"sleep", "sleep_speed", "sleep_delay", "skin_rebuild", "frictionless_skip", "basal_skip", "frame_skip"}},
       {"output", {"frames", "contacts", "events"}},
   };
   return s;
@@ -606,6 +608,17 @@ Scene Loader::read(const toml::table& root, std::filesystem::path base_dir) cons
     s.number("max_overlap", r.max_overlap, Bound{0, false, 1, false}, "fraction of the smaller radius");
   }
   {
+    auto& sp = scene.speed;
+    Section s(*this, "speed", section("speed"), keys_of("speed"));
+    s.boolean("sleep", sp.sleep);
+    s.number("sleep_speed", sp.sleep_speed, kNonNegative, "m/s", "0 sleeps only grains exactly at rest");
+    s.number("sleep_delay", sp.sleep_delay, kNonNegative, "s");
+    s.boolean("skin_rebuild", sp.skin_rebuild);
+    s.boolean("frictionless_skip", sp.frictionless_skip);
+    s.boolean("basal_skip", sp.basal_skip);
+    s.boolean("frame_skip", sp.frame_skip);
+  }
+  {
     auto& o = scene.output;
     Section s(*this, "output", section("output"), keys_of("output"));
     s.boolean("frames", o.frames);
@@ -794,6 +807,17 @@ std::string scene_to_toml(const Scene& s) {
   line(out, kv("drag_interval", num(r.drag_interval)), "seconds between drag samples");
   line(out, kv("skin", num(r.skin)), "m, Verlet skin of the neighbour list");
   line(out, kv("max_overlap", num(r.max_overlap)), "stop the run above this overlap / smaller radius");
+
+  const auto& sp = s.speed;
+  out += "\n";
+  line(out, "[speed]", "the skips of SPEC 7; each can be turned off for comparison");
+  line(out, kv("sleep", boolean(sp.sleep)), "held, still grains with still neighbours are not integrated");
+  line(out, kv("sleep_speed", num(sp.sleep_speed)), "m/s, rim speed |omega| r (and |torque| r delay / I) of a still grain");
+  line(out, kv("sleep_delay", num(sp.sleep_delay)), "s a grain stays still before it falls asleep");
+  line(out, kv("skin_rebuild", boolean(sp.skin_rebuild)), "false: rebuild the neighbour list every step");
+  line(out, kv("frictionless_skip", boolean(sp.frictionless_skip)), "no tangential work for frictionless pairs");
+  line(out, kv("basal_skip", boolean(sp.basal_skip)), "no basal work when basal.scale = 0");
+  line(out, kv("frame_skip", boolean(sp.frame_skip)), "false: record forces and build a frame every step");
 
   const auto& o = s.output;
   out += "\n[output]\n";

@@ -172,10 +172,17 @@ RunSummary Simulation::run(EventSink& sink, const ProgressFn& progress) {
   Pacer pacer(progress);
   const double t_end = static_cast<double>(total_steps_) * dt_;
   const std::int64_t builds0 = w.neighbours().build_count();
+  const std::int64_t awake0 = w.awake_grain_steps(), wakes0 = w.wake_count();
+  std::size_t idle_contacts = 0;
   const auto t0 = Clock::now();
   for (std::int64_t s = 1; s <= total_steps_; ++s) {
     const bool frame_due = s % frame_every_ == 0;
-    w.step(frame_due);
+    // speed.frame_skip = false: record and build a frame on every step (for comparison).
+    w.step(frame_due || !scene_.speed.frame_skip);
+    if (!frame_due && !scene_.speed.frame_skip) {
+      const Frame unused = w.make_frame(frame_index);
+      idle_contacts += unused.contacts.size();
+    }
     if (w.blow_up().detected) fail_blow_up();
     for (const ContactEvent& e : w.events()) bus.publish(e);
     w.clear_events();
@@ -205,6 +212,10 @@ RunSummary Simulation::run(EventSink& sink, const ProgressFn& progress) {
   sum.mean_drag = drag_n > 0 ? drag_sum / drag_n : 0.0;
   sum.neighbour_builds = w.neighbours().build_count() - builds0;
   sum.mean_held_fraction = held_sum / std::max<std::size_t>(1, frame_index);
+  sum.awake_fraction = static_cast<double>(w.awake_grain_steps() - awake0) /
+                       std::max(1.0, static_cast<double>(sum.steps) * static_cast<double>(sum.grains));
+  sum.wakes = w.wake_count() - wakes0;
+  sum.idle_frame_contacts = idle_contacts;
   bus.on_finish();
   return sum;
 }

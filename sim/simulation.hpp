@@ -33,6 +33,9 @@ struct RunSummary {
   double mean_drag = 0.0;            // time mean of |F_D| over the drag samples, N
   std::int64_t neighbour_builds = 0;
   double mean_held_fraction = 0.0;   // grains held by static friction, averaged over frames
+  double awake_fraction = 1.0;       // integrated grain-steps over all grain-steps (1 without sleeping)
+  std::int64_t wakes = 0;            // sleepers woken
+  std::size_t idle_frame_contacts = 0;  // speed.frame_skip = false: contacts in the frames built and dropped
 };
 
 struct PrepareSummary {

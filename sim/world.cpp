@@ -55,6 +55,10 @@ World::World(const Scene& scene, const std::vector<GrainInit>& grains, double dt
   basal_.static_force = s * scene.basal.grain_static * scene.basal.gravity;
   basal_.threshold_speed = scene.basal.threshold_speed;
   max_overlap_ = scene.run.max_overlap;
+  speed_ = scene.speed;
+  grain_grain_.frictionless_skip = grain_wall_.frictionless_skip = grain_intruder_.frictionless_skip =
+      speed_.frictionless_skip;
+  sleep_delay_steps_ = std::max<std::int64_t>(1, std::llround(speed_.sleep_delay / dt));
 
   const std::size_t n = grains.size();
   grains_.resize(n);
@@ -93,6 +97,7 @@ World::World(const Scene& scene, const std::vector<GrainInit>& grains, double dt
   }
   update_intruder();
   thread_events_.resize(static_cast<std::size_t>(std::max(1, omp_get_max_threads())));
+  thread_blow_.resize(thread_events_.size());
 }
 
 void World::reset_clock() { step_ = 0; update_intruder(); }
@@ -119,16 +124,22 @@ void World::initialize(bool record) {
   blow_up_ = {};
   update_intruder();
   neighbours_.build(grains_, walls_, intruder_);
+  // Every grain starts awake.
+  std::fill(grains_.asleep.begin(), grains_.asleep.end(), 0);
+  std::fill(grains_.still_steps.begin(), grains_.still_steps.end(), 0);
+  build_active_lists();
   // As LAMMPS' setup: forces of the initial state without advancing the shear history.
   update_history_ = false;
   compute_forces(record);
   update_history_ = true;
-  finish_step(0.0);
+  finish(0.0);
 }
 
-void World::step(bool record) {
+template <bool All>
+double World::kick_drift() {
   GrainStore& g = grains_;
-  const std::int64_t n = static_cast<std::int64_t>(g.size());
+  const std::int64_t n = All ? static_cast<std::int64_t>(g.size()) : static_cast<std::int64_t>(awake_.size());
+  const std::uint32_t* __restrict list = awake_.data();
   const double h = 0.5 * dt_;
   const double dt = dt_;
   double max_disp2 = 0.0;
@@ -148,7 +159,8 @@ void World::step(bool record) {
   const double* __restrict xr = g.x_ref.data();
   const double* __restrict yr = g.y_ref.data();
 #pragma omp parallel for schedule(static) reduction(max : max_disp2) if (n >= kParallelMin)
-  for (std::int64_t k = 0; k < n; ++k) {
+  for (std::int64_t q = 0; q < n; ++q) {
+    const std::int64_t k = All ? q : list[q];
     vx[k] += h * fx[k] * im[k];
     vy[k] += h * fy[k] * im[k];
     om[k] += h * tq[k] * ii[k];
@@ -158,17 +170,43 @@ void World::step(bool record) {
     const double dx = x[k] - xr[k], dy = y[k] - yr[k];
     max_disp2 = std::max(max_disp2, dx * dx + dy * dy);
   }
+  return max_disp2;
+}
+
+void World::step(bool record) {
+  if (lists_dirty_) build_active_lists();
+  const bool check_sleep = speed_.sleep && (step_ + 1) % sleep_check_every_ == 0;
+  // A sleep decision freezes pairs with the forces of this step: record them.
+  record = record || check_sleep;
+  const double max_disp2 = all_awake() ? kick_drift<true>() : kick_drift<false>();
+  awake_grain_steps_ += static_cast<std::int64_t>(awake_.size());
   ++step_;
   update_intruder();
-  if (neighbours_.needs_rebuild(g, intruder_, max_disp2)) neighbours_.build(g, walls_, intruder_);
+  if (!speed_.skin_rebuild || neighbours_.needs_rebuild(grains_, intruder_, max_disp2)) {
+    neighbours_.build(grains_, walls_, intruder_);
+    build_active_lists();
+  }
   compute_forces(record);
-  finish_step(h);
+  finish(0.5 * dt_);
+  if (check_sleep) fall_asleep();
 }
 
 void World::compute_forces(bool record) {
+  const std::size_t first_event = events_.size();
+  if (all_awake())
+    pair_forces<true>(record);
+  else
+    pair_forces<false>(record);
+  boundary_forces(record);
+  if (!all_awake()) wake_from_events(first_event);
+}
+
+template <bool All>
+void World::pair_forces(bool record) {
   GrainStore& g = grains_;
   GrainPairs& p = neighbours_.pairs();
-  const std::int64_t m = static_cast<std::int64_t>(p.size());
+  const std::int64_t m = All ? static_cast<std::int64_t>(p.size()) : static_cast<std::int64_t>(active_pairs_.size());
+  const std::uint32_t* __restrict list = active_pairs_.data();
   const PairLaw law = grain_grain_;
   const double dt = dt_;
   const double max_overlap = max_overlap_;
@@ -179,7 +217,7 @@ void World::compute_forces(bool record) {
   // Setup evaluation (initialize): forces from the history as it is, not advanced.
   const double history_dt = update_history ? dt : 0.0;
   for (auto& e : thread_events_) e.clear();
-  thread_blow_.assign(thread_events_.size(), BlowUp{});
+  for (auto& b : thread_blow_) b.detected = false;
   auto& thread_blow = thread_blow_;
 
 #pragma omp parallel num_threads(threads)
@@ -207,7 +245,8 @@ void World::compute_forces(bool record) {
     double* __restrict pfy = p.fy.data();
     double* __restrict pti = p.torque_i.data();
     double* __restrict ptj = p.torque_j.data();
-    for (std::int64_t k = begin; k < end; ++k) {
+    for (std::int64_t q = begin; q < end; ++q) {
+      const std::int64_t k = All ? q : list[q];
       const std::uint32_t a = pi[k], b = pj[k];
       const double dx = x[b] - x[a], dy = y[b] - y[a];
       const double d2 = dx * dx + dy * dy;
@@ -262,8 +301,6 @@ void World::compute_forces(bool record) {
   }
   for (const auto& b : thread_blow)
     if (b.detected) note_blow_up(blow_up_, b.what, b.body, b.other);
-
-  boundary_forces(record);
 }
 
 void World::boundary_forces(bool record) {
@@ -272,7 +309,10 @@ void World::boundary_forces(bool record) {
   const double now = time();
   drag_x_ = drag_y_ = 0.0;
   const double inv_mass_intruder = intruder_mass_ > 0.0 ? 1.0 / intruder_mass_ : 0.0;
-  for (std::size_t k = 0; k < bp.size(); ++k) {
+  const bool all = all_awake();
+  const std::size_t count = all ? bp.size() : active_boundary_.size();
+  for (std::size_t q = 0; q < count; ++q) {
+    const std::size_t k = all ? q : active_boundary_[q];
     const std::uint32_t a = bp.grain[k];
     const std::int32_t other = bp.other[k];
     const double r = g.radius[a];
@@ -336,14 +376,28 @@ void World::boundary_forces(bool record) {
   }
 }
 
+void World::finish(double h) {
+  if (all_awake())
+    finish_step<true>(h);
+  else
+    finish_step<false>(h);
+}
+
+template <bool All>
 void World::finish_step(double h) {
   GrainStore& g = grains_;
   const GrainPairs& p = neighbours_.pairs();
   const BoundaryPairs& bp = neighbours_.boundary();
-  const std::int64_t n = static_cast<std::int64_t>(g.size());
+  const std::int64_t n = All ? static_cast<std::int64_t>(g.size()) : static_cast<std::int64_t>(active_.size());
+  const std::uint32_t* __restrict list = active_.data();
   const BasalLaw basal = basal_;
   const bool basal_on = basal.enabled();
+  const bool basal_work = basal_on || !speed_.basal_skip;
+  const bool sleep_on = speed_.sleep;
+  const double still_speed = speed_.sleep_speed;
+  const double delay = speed_.sleep_delay;
   std::int64_t bad = std::numeric_limits<std::int64_t>::max();
+  std::int64_t woke = 0;
   const std::uint32_t* __restrict first = p.first_begin.data();
   const std::uint32_t* __restrict second = p.second_begin.data();
   const std::uint32_t* __restrict second_pair = p.second_pair.data();
@@ -358,6 +412,7 @@ void World::finish_step(double h) {
   const double* __restrict mass = g.mass.data();
   const double* __restrict im = g.inv_mass.data();
   const double* __restrict ii = g.inv_inertia.data();
+  const double* __restrict rad = g.radius.data();
   double* __restrict vx = g.vx.data();
   double* __restrict vy = g.vy.data();
   double* __restrict om = g.omega.data();
@@ -367,35 +422,51 @@ void World::finish_step(double h) {
   double* __restrict cfy = g.cfy.data();
   double* __restrict torque = g.torque.data();
   std::uint8_t* __restrict held_flag = g.held.data();
-#pragma omp parallel for schedule(static) reduction(min : bad) if (n >= kParallelMin)
-  for (std::int64_t k = 0; k < n; ++k) {
+  std::uint8_t* __restrict asleep = g.asleep.data();
+  std::uint32_t* __restrict still_steps = g.still_steps.data();
+#pragma omp parallel for schedule(static) reduction(min : bad) reduction(+ : woke) if (n >= kParallelMin)
+  for (std::int64_t q = 0; q < n; ++q) {
+    const std::int64_t k = All ? q : list[q];
     // Gather in a fixed order: pairs where the grain is first, then second, then boundaries.
+    // Sleeping pairs keep the forces they had when they fell asleep.
     double fx = 0.0, fy = 0.0, tq = 0.0;
-    for (std::uint32_t q = first[k]; q < first[k + 1]; ++q) {
-      fx += pfx[q];
-      fy += pfy[q];
-      tq += pti[q];
+    for (std::uint32_t s = first[k]; s < first[k + 1]; ++s) {
+      fx += pfx[s];
+      fy += pfy[s];
+      tq += pti[s];
     }
     for (std::uint32_t s = second[k]; s < second[k + 1]; ++s) {
-      const std::uint32_t q = second_pair[s];
-      fx -= pfx[q];
-      fy -= pfy[q];
-      tq += ptj[q];
+      const std::uint32_t c = second_pair[s];
+      fx -= pfx[c];
+      fy -= pfy[c];
+      tq += ptj[c];
     }
-    for (std::uint32_t q = bbegin[k]; q < bbegin[k + 1]; ++q) {
-      fx += bfx[q];
-      fy += bfy[q];
-      tq += btq[q];
+    for (std::uint32_t s = bbegin[k]; s < bbegin[k + 1]; ++s) {
+      fx += bfx[s];
+      fy += bfy[s];
+      tq += btq[s];
     }
     cfx[k] = fx;
     cfy[k] = fy;
+    if (!All && asleep[k]) {
+      // A sleeper next to awake grains stays asleep while static friction holds it and its
+      // torque could not turn it past the still speed within the sleep delay; else it
+      // wakes and takes this step as an awake grain (its v = omega = 0 are exact).
+      const double limit = basal.static_force * mass[k];
+      const bool holds = basal_on && fx * fx + fy * fy <= limit * limit;
+      const bool turns = std::fabs(tq) * ii[k] * rad[k] * delay > still_speed;
+      if (holds && !turns) continue;
+      asleep[k] = 0;
+      still_steps[k] = 0;
+      ++woke;
+    }
     torque[k] = tq;
     bool held = false;
-    if (basal_on) {
+    if (basal_work) {
       const BasalOutcome o = apply_basal(basal, mass[k], vx[k], vy[k], fx, fy);
       fx = o.fx;
       fy = o.fy;
-      held = o.held;
+      held = basal_on && o.held;
     }
     gfx[k] = fx;
     gfy[k] = fy;
@@ -408,10 +479,113 @@ void World::finish_step(double h) {
       vy[k] += h * fy * im[k];
     }
     om[k] += h * tq * ii[k];
+    if (sleep_on) {
+      // Still: held, and neither turning nor pushed to turn faster than the still speed.
+      const bool still = held && std::fabs(om[k]) * rad[k] <= still_speed &&
+                         std::fabs(tq) * ii[k] * rad[k] * delay <= still_speed;
+      still_steps[k] = still ? std::min<std::uint32_t>(still_steps[k] + 1, 0x7fffffffu) : 0u;
+    }
     if (!std::isfinite(vx[k] + vy[k] + om[k])) bad = std::min(bad, k);
+  }
+  if (woke > 0) {
+    wakes_ += woke;
+    lists_dirty_ = true;
   }
   if (bad != std::numeric_limits<std::int64_t>::max())
     note_blow_up(blow_up_, fmt::format("grain {} has a non-finite position or velocity", bad), bad, 0);
+}
+
+void World::build_active_lists() {
+  const GrainStore& g = grains_;
+  const GrainPairs& p = neighbours_.pairs();
+  const BoundaryPairs& bp = neighbours_.boundary();
+  const std::size_t n = g.size();
+  lists_dirty_ = false;
+  awake_.clear();
+  for (std::size_t k = 0; k < n; ++k)
+    if (!g.asleep[k]) awake_.push_back(static_cast<std::uint32_t>(k));
+  active_pairs_.clear();
+  active_boundary_.clear();
+  active_.clear();
+  if (all_awake()) return;  // the loops run over everything directly
+  // A sleeper is computed (its wake-up tested) while it has a pair with an awake grain
+  // or a candidate pair with the intruder. Pairs of two sleepers and sleepers' wall
+  // pairs are frozen.
+  mark_.assign(n, 0);
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const std::uint32_t a = p.i[k], b = p.j[k];
+    if (g.asleep[a] && g.asleep[b]) continue;
+    active_pairs_.push_back(static_cast<std::uint32_t>(k));
+    mark_[a] = mark_[b] = 1;
+  }
+  for (std::size_t k = 0; k < bp.size(); ++k) {
+    const std::uint32_t a = bp.grain[k];
+    if (g.asleep[a] && bp.other[k] < 0) continue;
+    active_boundary_.push_back(static_cast<std::uint32_t>(k));
+    mark_[a] = 1;
+  }
+  for (std::size_t k = 0; k < n; ++k)
+    if (!g.asleep[k] || mark_[k]) active_.push_back(static_cast<std::uint32_t>(k));
+}
+
+void World::wake_from_events(std::size_t first_event) {
+  GrainStore& g = grains_;
+  const std::size_t n = g.size();
+  // A contact of a sleeper made or broken wakes it before its step is finished.
+  for (std::size_t e = first_event; e < events_.size(); ++e) {
+    for (const std::int64_t body : {static_cast<std::int64_t>(events_[e].body_a), static_cast<std::int64_t>(events_[e].body_b)}) {
+      if (body < 0 || body >= static_cast<std::int64_t>(n) || !g.asleep[body]) continue;
+      g.asleep[body] = 0;
+      g.still_steps[body] = 0;
+      ++wakes_;
+      lists_dirty_ = true;
+    }
+  }
+}
+
+void World::wake(std::size_t grain) {
+  if (!grains_.asleep.at(grain)) return;
+  grains_.asleep[grain] = 0;
+  grains_.still_steps[grain] = 0;
+  ++wakes_;
+  lists_dirty_ = true;
+}
+
+void World::fall_asleep() {
+  GrainStore& g = grains_;
+  const GrainPairs& p = neighbours_.pairs();
+  const BoundaryPairs& bp = neighbours_.boundary();
+  const std::size_t n = g.size();
+  const auto delay = static_cast<std::uint32_t>(std::min<std::int64_t>(sleep_delay_steps_, 0x7fffffff));
+  // A touching neighbour must be still too (asleep, or still on this step).
+  const auto still = [&](std::uint32_t k) { return g.asleep[k] || g.still_steps[k] > 0; };
+  mark_.assign(n, 0);
+  for (const std::uint32_t k : awake_) {
+    if (g.still_steps[k] < delay) continue;
+    bool ok = true;
+    for (std::uint32_t s = p.first_begin[k]; ok && s < p.first_begin[k + 1]; ++s)
+      ok = !p.touching[s] || still(p.j[s]);
+    for (std::uint32_t s = p.second_begin[k]; ok && s < p.second_begin[k + 1]; ++s) {
+      const std::uint32_t c = p.second_pair[s];
+      ok = !p.touching[c] || still(p.i[c]);
+    }
+    // The moving intruder is never still.
+    for (std::uint32_t s = bp.grain_begin[k]; ok && s < bp.grain_begin[k + 1]; ++s)
+      ok = !(bp.touching[s] && bp.other[s] >= 0 && intruder_moving_);
+    mark_[k] = ok;
+  }
+  bool any = false;
+  for (const std::uint32_t k : awake_) {
+    if (!mark_[k]) continue;
+    // Asleep: v = 0 (held), omega and the torque that would turn it set to zero.
+    g.asleep[k] = 1;
+    g.vx[k] = g.vy[k] = 0.0;
+    g.fx[k] = g.fy[k] = 0.0;
+    g.omega[k] = 0.0;
+    g.torque[k] = 0.0;
+    any = true;
+  }
+  if (any) lists_dirty_ = true;
 }
 
 Frame World::make_frame(std::size_t index) const {
@@ -487,6 +661,7 @@ Frame World::make_frame(std::size_t index) const {
 bool World::at_rest(double max_rim_speed) const {
   const GrainStore& g = grains_;
   for (std::size_t k = 0; k < g.size(); ++k) {
+    if (g.asleep[k]) continue;
     if (!g.held[k]) return false;
     if (std::fabs(g.omega[k]) * g.radius[k] > max_rim_speed) return false;
   }
@@ -512,7 +687,9 @@ std::size_t World::memory_bytes() const {
   for (const auto* v : {&g.x, &g.y, &g.vx, &g.vy, &g.omega, &g.fx, &g.fy, &g.torque, &g.cfx, &g.cfy, &g.radius,
                         &g.inv_mass, &g.inv_inertia, &g.angle, &g.mass, &g.x_ref, &g.y_ref})
     total += v->capacity() * sizeof(double);
-  total += g.held.capacity();
+  total += g.held.capacity() + g.asleep.capacity() + g.still_steps.capacity() * sizeof(std::uint32_t);
+  total += (awake_.capacity() + active_.capacity() + active_pairs_.capacity() + active_boundary_.capacity()) *
+               sizeof(std::uint32_t) + mark_.capacity();
   return total + neighbours_.memory_bytes();
 }
 
@@ -530,6 +707,10 @@ std::size_t World::contact_count() const {
   const auto& b = neighbours_.boundary();
   return static_cast<std::size_t>(std::count(p.touching.begin(), p.touching.end(), 1) +
                                   std::count(b.touching.begin(), b.touching.end(), 1));
+}
+
+std::size_t World::asleep_count() const {
+  return static_cast<std::size_t>(std::count(grains_.asleep.begin(), grains_.asleep.end(), 1));
 }
 
 std::size_t World::held_count() const {

@@ -31,7 +31,11 @@ class World {
   World(const Scene& scene, const std::vector<GrainInit>& grains, double dt);
 
   // Intruder at rest at its start (relaxation) or moving from start to end at V0.
-  void set_intruder_moving(bool moving) { intruder_moving_ = moving; update_intruder(); }
+  void set_intruder_moving(bool moving) {
+    intruder_moving_ = moving;
+    lists_dirty_ = true;
+    update_intruder();
+  }
   // Restart the clock: time 0, step 0 (the end of relaxation).
   void reset_clock();
 
@@ -69,6 +73,13 @@ class World {
   double kinetic_energy() const;  // translational + rotational of the grains, J
   std::size_t contact_count() const;
   std::size_t held_count() const;
+  // Sleeping (SPEC 7): grains asleep now, and grain-steps integrated since the start
+  // (awake grains summed over steps), for the awake fraction of a run.
+  std::size_t asleep_count() const;
+  std::int64_t awake_grain_steps() const { return awake_grain_steps_; }
+  std::int64_t wake_count() const { return wakes_; }
+  // Wakes a sleeping grain (before its state is changed from outside, e.g. by a test).
+  void wake(std::size_t grain);
 
   // The laws in force (for tests and reports).
   const PairLaw& grain_grain_law() const { return grain_grain_; }
@@ -79,9 +90,21 @@ class World {
 
  private:
   void update_intruder();
+  template <bool All>
+  double kick_drift();
+  template <bool All>
+  void pair_forces(bool record);
   void compute_forces(bool record);
   void boundary_forces(bool record);
+  template <bool All>
   void finish_step(double half_dt);
+  void finish(double half_dt);
+  // Sleeping: the index lists of what must be computed, the wake-ups of this step's
+  // contact events, and the periodic decision of who falls asleep.
+  void build_active_lists();
+  void wake_from_events(std::size_t first_event);
+  void fall_asleep();
+  bool all_awake() const { return awake_.size() == grains_.size(); }
 
   double dt_;
   std::int64_t step_ = 0;
@@ -96,6 +119,19 @@ class World {
   PairLaw grain_grain_, grain_wall_, grain_intruder_;
   BasalLaw basal_;
   double max_overlap_ = 0.2;
+  Scene::Speed speed_;
+  std::int64_t sleep_delay_steps_ = 1;
+  // Sleep decisions are taken every this many steps (on a recorded step, so the forces
+  // frozen with a sleeping pair are the ones its records show).
+  std::int64_t sleep_check_every_ = 64;
+  std::vector<std::uint32_t> awake_;          // awake grains, increasing
+  std::vector<std::uint32_t> active_;         // awake grains and sleepers with an active pair
+  std::vector<std::uint32_t> active_pairs_;   // grain pairs with an awake grain
+  std::vector<std::uint32_t> active_boundary_;  // boundary pairs of awake grains, and every intruder pair
+  std::vector<std::uint8_t> mark_;            // scratch per grain
+  bool lists_dirty_ = true;
+  std::int64_t awake_grain_steps_ = 0;
+  std::int64_t wakes_ = 0;
   NeighbourList neighbours_;
   bool update_history_ = true;
   double drag_x_ = 0.0, drag_y_ = 0.0;
