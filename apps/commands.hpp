@@ -12,5 +12,6 @@ void add_fabric_command(CLI::App& app);
 void add_drag_command(CLI::App& app);
 void add_render_command(CLI::App& app);
 void add_track_chains_command(CLI::App& app);
+void add_bench_command(CLI::App& app);
 
 }  // namespace chainscope::apps

@@ -151,6 +151,17 @@ void draw_axes(cairo_t* cr, const Axes& axes, double x, double y, double w, doub
     cairo_set_line_width(cr, l.width);
     const double dash[] = {5.0, 3.0};
     cairo_set_dash(cr, dash, l.dashed ? 2 : 0, 0.0);
+    if (l.markers != Marker::kNone) {
+      for (std::size_t k = 0; k < l.x.size() && k < l.y.size(); ++k) {
+        if (!std::isfinite(l.x[k]) || !std::isfinite(l.y[k])) continue;
+        if (l.markers == Marker::kCircle)
+          cairo_arc(cr, px(l.x[k]), py(l.y[k]), 5.0, 0, 2 * M_PI);
+        else
+          cairo_rectangle(cr, px(l.x[k]) - 4.5, py(l.y[k]) - 4.5, 9.0, 9.0);
+        cairo_fill(cr);
+      }
+      continue;
+    }
     bool pen = false;
     for (std::size_t k = 0; k < l.x.size() && k < l.y.size(); ++k) {
       if (!std::isfinite(l.x[k]) || !std::isfinite(l.y[k])) {
@@ -213,9 +224,17 @@ void draw_axes(cairo_t* cr, const Axes& axes, double x, double y, double w, doub
         const double ly = by + 0.2 * font + (k + 0.5) * lh;
         set_color(cr, shown[k]->color);
         cairo_set_line_width(cr, std::max(2.0, shown[k]->width));
-        cairo_move_to(cr, bx + 0.4 * font, ly);
-        cairo_line_to(cr, bx + 2.2 * font, ly);
-        cairo_stroke(cr);
+        if (shown[k]->markers == Marker::kCircle) {
+          cairo_arc(cr, bx + 1.3 * font, ly, 5.0, 0, 2 * M_PI);
+          cairo_fill(cr);
+        } else if (shown[k]->markers == Marker::kSquare) {
+          cairo_rectangle(cr, bx + 1.3 * font - 4.5, ly - 4.5, 9.0, 9.0);
+          cairo_fill(cr);
+        } else {
+          cairo_move_to(cr, bx + 0.4 * font, ly);
+          cairo_line_to(cr, bx + 2.2 * font, ly);
+          cairo_stroke(cr);
+        }
         cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
         text(cr, shown[k]->label, bx + 2.7 * font, ly, 0.0, 0.5);
       }

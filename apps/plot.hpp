@@ -29,12 +29,15 @@ inline constexpr Color kPalette[] = {{0.000, 0.447, 0.698}, {0.835, 0.369, 0.000
                                      {0.941, 0.894, 0.259}, {0.0, 0.0, 0.0}};
 inline constexpr Color kWindowShade{0.5, 0.5, 0.5, 0.15};
 
+enum class Marker { kNone, kCircle, kSquare };
+
 struct Line {
   std::string label;  // empty: not in the legend
   std::vector<double> x, y;
   Color color;
   double width = 1.5;  // px
   bool dashed = false;
+  Marker markers = Marker::kNone;  // a marker at every point, and no connecting line
 };
 
 struct Span {  // shaded x-interval, e.g. the averaging window

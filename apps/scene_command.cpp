@@ -3,13 +3,16 @@
 // file plus overrides means before spending a run on it.
 #include <fmt/core.h>
 
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "apps/commands.hpp"
 #include "demo_scene.hpp"
+#include "sim/errors.hpp"
 #include "sim/scene_loader.hpp"
+#include "sim/simulation.hpp"
 
 namespace chainscope::apps {
 
@@ -17,6 +20,7 @@ void add_scene_command(CLI::App& app) {
   struct Options {
     std::string scene_file;
     std::vector<std::string> overrides;
+    std::string pack;
   };
   auto opts = std::make_shared<Options>();
   auto* cmd = app.add_subcommand(
@@ -34,12 +38,32 @@ void add_scene_command(CLI::App& app) {
                   "steel). Repeatable; checked like the file")
       ->type_name("KEY=VALUE")
       ->allow_extra_args(false);  // one KEY=VALUE per --set, so a scene file after it stays positional
+  cmd->add_option("--pack", opts->pack,
+                  "Also pack and relax the scene's grains and write them as a grain file (x,y,r,vx,vy,omega), "
+                  "e.g. to start other runs or other codes from the same packing")
+      ->type_name("FILE.csv");
   cmd->callback([opts] {
     const sim::Scene scene =
         opts->scene_file.empty()
             ? sim::load_scene_string(kDemoSceneToml, "built-in demo scene", {}, opts->overrides)
             : sim::load_scene_file(opts->scene_file, opts->overrides);
-    fmt::print("{}", sim::scene_to_toml(scene));
+    if (opts->pack.empty()) {
+      fmt::print("{}", sim::scene_to_toml(scene));
+      return;
+    }
+    if (std::filesystem::exists(opts->pack))
+      throw sim::InputError(fmt::format("--pack {}: exists; give a new file name", opts->pack));
+    sim::Simulation s(scene, sim::scene_to_toml(scene), scene.run.threads);
+    const sim::PrepareSummary prep = s.prepare();
+    const auto& g = s.world().grains();
+    std::vector<sim::GrainInit> out;
+    for (std::size_t k = 0; k < g.size(); ++k) out.push_back({g.x[k], g.y[k], g.radius[k], g.vx[k], g.vy[k], g.omega[k]});
+    sim::write_grain_file(opts->pack, out);
+    fmt::print("{} grains ({}) written to {}\n", out.size(),
+               prep.packed ? fmt::format("packed at phi = {:.4f}, relaxed {:.3g} s", prep.packing.counts.packing_fraction,
+                                         prep.relax_time)
+                           : "from grains.file",
+               opts->pack);
   });
 }
 

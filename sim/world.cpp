@@ -16,7 +16,7 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 // Below this many grains (or pairs) a loop runs on one thread: a parallel region costs
 // microseconds, more than the work. Results are the same either way.
-constexpr std::int64_t kParallelMin = 2048;
+constexpr std::int64_t kParallelMin = 256;
 
 // Lowest-index offender wins, so the report does not depend on the thread count.
 void note_blow_up(BlowUp& b, std::string what, std::int64_t body, std::int64_t other) {
@@ -170,6 +170,10 @@ double World::kick_drift() {
     const double dx = x[k] - xr[k], dy = y[k] - yr[k];
     max_disp2 = std::max(max_disp2, dx * dx + dy * dy);
   }
+  // Sleeping free spinners turn on: the same update as an awake held grain with no torque.
+  if (!All)
+    for (const std::uint32_t k : spinners_)
+      if (g.asleep[k]) ang[k] += dt * om[k];
   return max_disp2;
 }
 
@@ -197,8 +201,21 @@ void World::compute_forces(bool record) {
     pair_forces<true>(record);
   else
     pair_forces<false>(record);
+  const std::size_t boundary_event = events_.size();
   boundary_forces(record);
-  if (!all_awake()) wake_from_events(first_event);
+  if (!all_awake()) {
+    if (lists_unsorted_) sort_events(first_event, boundary_event);
+    wake_from_events(first_event);
+  }
+}
+
+void World::sort_events(std::size_t first, std::size_t boundary_first) {
+  const auto by_pair = [](const ContactEvent& a, const ContactEvent& b) {
+    return a.body_a != b.body_a ? a.body_a < b.body_a : a.body_b < b.body_b;
+  };
+  std::sort(events_.begin() + static_cast<std::ptrdiff_t>(first),
+            events_.begin() + static_cast<std::ptrdiff_t>(boundary_first), by_pair);
+  std::sort(events_.begin() + static_cast<std::ptrdiff_t>(boundary_first), events_.end(), by_pair);
 }
 
 template <bool All>
@@ -480,16 +497,22 @@ void World::finish_step(double h) {
     }
     om[k] += h * tq * ii[k];
     if (sleep_on) {
-      // Still: held, and neither turning nor pushed to turn faster than the still speed.
-      const bool still = held && std::fabs(om[k]) * rad[k] <= still_speed &&
-                         std::fabs(tq) * ii[k] * rad[k] * delay <= still_speed;
+      // Still: held, and neither turning nor pushed to turn faster than the still speed; or
+      // held with no contact load at all (a free spinner: only its angle changes, exactly).
+      const bool unloaded = fx == 0.0 && fy == 0.0 && tq == 0.0 && cfx[k] == 0.0 && cfy[k] == 0.0;
+      const bool still = held && (unloaded || (std::fabs(om[k]) * rad[k] <= still_speed &&
+                                               std::fabs(tq) * ii[k] * rad[k] * delay <= still_speed));
       still_steps[k] = still ? std::min<std::uint32_t>(still_steps[k] + 1, 0x7fffffffu) : 0u;
     }
     if (!std::isfinite(vx[k] + vy[k] + om[k])) bad = std::min(bad, k);
   }
   if (woke > 0) {
     wakes_ += woke;
-    lists_dirty_ = true;
+    // add_awake appends to active_: index it afresh (no pointer into it survives).
+    for (std::int64_t q = 0; q < n; ++q) {
+      const std::uint32_t k = active_[static_cast<std::size_t>(q)];
+      if (!asleep[k] && !in_awake_[k]) add_awake(k);
+    }
   }
   if (bad != std::numeric_limits<std::int64_t>::max())
     note_blow_up(blow_up_, fmt::format("grain {} has a non-finite position or velocity", bad), bad, 0);
@@ -501,6 +524,7 @@ void World::build_active_lists() {
   const BoundaryPairs& bp = neighbours_.boundary();
   const std::size_t n = g.size();
   lists_dirty_ = false;
+  lists_unsorted_ = false;
   awake_.clear();
   for (std::size_t k = 0; k < n; ++k)
     if (!g.asleep[k]) awake_.push_back(static_cast<std::uint32_t>(k));
@@ -508,24 +532,58 @@ void World::build_active_lists() {
   active_boundary_.clear();
   active_.clear();
   if (all_awake()) return;  // the loops run over everything directly
-  // A sleeper is computed (its wake-up tested) while it has a pair with an awake grain
-  // or a candidate pair with the intruder. Pairs of two sleepers and sleepers' wall
-  // pairs are frozen.
-  mark_.assign(n, 0);
+  // Pairs with an awake grain are computed, and every intruder pair. A sleeper is finished
+  // (its wake-up tested) while it touches an awake grain or the intruder: its load can only
+  // change through those contacts (a new contact wakes it by its event). Pairs of two
+  // sleepers and sleepers' wall pairs are frozen.
+  in_awake_.assign(n, 0);
+  in_active_.assign(n, 0);
+  for (const std::uint32_t k : awake_) in_awake_[k] = in_active_[k] = 1;
   for (std::size_t k = 0; k < p.size(); ++k) {
     const std::uint32_t a = p.i[k], b = p.j[k];
     if (g.asleep[a] && g.asleep[b]) continue;
     active_pairs_.push_back(static_cast<std::uint32_t>(k));
-    mark_[a] = mark_[b] = 1;
+    if (p.touching[k]) in_active_[a] = in_active_[b] = 1;
   }
   for (std::size_t k = 0; k < bp.size(); ++k) {
     const std::uint32_t a = bp.grain[k];
     if (g.asleep[a] && bp.other[k] < 0) continue;
     active_boundary_.push_back(static_cast<std::uint32_t>(k));
-    mark_[a] = 1;
+    in_active_[a] = 1;
   }
   for (std::size_t k = 0; k < n; ++k)
-    if (!g.asleep[k] || mark_[k]) active_.push_back(static_cast<std::uint32_t>(k));
+    if (in_active_[k]) active_.push_back(static_cast<std::uint32_t>(k));
+  spinners_.clear();
+  for (std::size_t k = 0; k < n; ++k)
+    if (g.asleep[k] && g.omega[k] != 0.0) spinners_.push_back(static_cast<std::uint32_t>(k));
+}
+
+void World::add_active(std::uint32_t k) {
+  if (in_active_[k]) return;
+  in_active_[k] = 1;
+  active_.push_back(k);
+}
+
+void World::add_awake(std::uint32_t k) {
+  const GrainPairs& p = neighbours_.pairs();
+  const BoundaryPairs& bp = neighbours_.boundary();
+  const GrainStore& g = grains_;
+  if (lists_dirty_ || in_awake_.size() != g.size()) return;  // the next full build includes it
+  in_awake_[k] = 1;
+  awake_.push_back(k);
+  add_active(k);
+  lists_unsorted_ = true;
+  // Its pairs with sleepers were frozen: now computed, and touched sleepers finished.
+  const auto pair = [&](std::uint32_t s, std::uint32_t other) {
+    if (!g.asleep[other]) return;  // already active (the other grain is awake)
+    active_pairs_.push_back(s);
+    if (p.touching[s]) add_active(other);
+  };
+  for (std::uint32_t s = p.first_begin[k]; s < p.first_begin[k + 1]; ++s) pair(s, p.j[s]);
+  for (std::uint32_t s = p.second_begin[k]; s < p.second_begin[k + 1]; ++s) pair(p.second_pair[s], p.i[p.second_pair[s]]);
+  for (std::uint32_t s = bp.grain_begin[k]; s < bp.grain_begin[k + 1]; ++s)
+    if (bp.other[s] < 0) active_boundary_.push_back(s);
+  if (all_awake()) lists_dirty_ = true;  // back to the direct loops
 }
 
 void World::wake_from_events(std::size_t first_event) {
@@ -538,7 +596,7 @@ void World::wake_from_events(std::size_t first_event) {
       g.asleep[body] = 0;
       g.still_steps[body] = 0;
       ++wakes_;
-      lists_dirty_ = true;
+      add_awake(static_cast<std::uint32_t>(body));
     }
   }
 }
@@ -548,7 +606,7 @@ void World::wake(std::size_t grain) {
   grains_.asleep[grain] = 0;
   grains_.still_steps[grain] = 0;
   ++wakes_;
-  lists_dirty_ = true;
+  add_awake(static_cast<std::uint32_t>(grain));
 }
 
 void World::fall_asleep() {
@@ -577,11 +635,13 @@ void World::fall_asleep() {
   bool any = false;
   for (const std::uint32_t k : awake_) {
     if (!mark_[k]) continue;
-    // Asleep: v = 0 (held), omega and the torque that would turn it set to zero.
+    // Asleep: v = 0 (held), omega and the torque that would turn it set to zero; a grain
+    // without any contact load keeps spinning (its angle is still advanced every step).
     g.asleep[k] = 1;
     g.vx[k] = g.vy[k] = 0.0;
     g.fx[k] = g.fy[k] = 0.0;
-    g.omega[k] = 0.0;
+    const bool free = g.cfx[k] == 0.0 && g.cfy[k] == 0.0 && g.torque[k] == 0.0;
+    if (!free) g.omega[k] = 0.0;
     g.torque[k] = 0.0;
     any = true;
   }
@@ -689,7 +749,8 @@ std::size_t World::memory_bytes() const {
     total += v->capacity() * sizeof(double);
   total += g.held.capacity() + g.asleep.capacity() + g.still_steps.capacity() * sizeof(std::uint32_t);
   total += (awake_.capacity() + active_.capacity() + active_pairs_.capacity() + active_boundary_.capacity()) *
-               sizeof(std::uint32_t) + mark_.capacity();
+               sizeof(std::uint32_t) + mark_.capacity() + in_awake_.capacity() + in_active_.capacity() +
+           spinners_.capacity() * sizeof(std::uint32_t);
   return total + neighbours_.memory_bytes();
 }
 

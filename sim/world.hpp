@@ -103,6 +103,12 @@ class World {
   // contact events, and the periodic decision of who falls asleep.
   void build_active_lists();
   void wake_from_events(std::size_t first_event);
+  // Adds a grain that just woke, and what it makes active, to the lists (no full rebuild).
+  void add_awake(std::uint32_t grain);
+  void add_active(std::uint32_t grain);
+  // Events of one step in the order of a run without sleeping (lists grown by add_awake
+  // are not sorted).
+  void sort_events(std::size_t first, std::size_t boundary_first);
   void fall_asleep();
   bool all_awake() const { return awake_.size() == grains_.size(); }
 
@@ -128,8 +134,11 @@ class World {
   std::vector<std::uint32_t> active_;         // awake grains and sleepers with an active pair
   std::vector<std::uint32_t> active_pairs_;   // grain pairs with an awake grain
   std::vector<std::uint32_t> active_boundary_;  // boundary pairs of awake grains, and every intruder pair
+  std::vector<std::uint32_t> spinners_;       // sleepers without contacts that still turn
   std::vector<std::uint8_t> mark_;            // scratch per grain
+  std::vector<std::uint8_t> in_awake_, in_active_;  // membership of awake_ and active_
   bool lists_dirty_ = true;
+  bool lists_unsorted_ = false;  // grown by add_awake since the last full build
   std::int64_t awake_grain_steps_ = 0;
   std::int64_t wakes_ = 0;
   NeighbourList neighbours_;

@@ -1,0 +1,187 @@
+#include "apps/bench_suite.hpp"
+
+#include <fmt/core.h>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "apps/chains_report.hpp"
+#include "apps/report_drag.hpp"
+#include "apps/report_fabric.hpp"
+#include "graph/block_average.hpp"
+#include "sim/errors.hpp"
+#include "sim/run_writer.hpp"
+#include "sim/scene_loader.hpp"
+#include "sim/simulation.hpp"
+
+namespace chainscope::apps {
+
+namespace {
+
+// The base case's physics (every key at its reference value) in a smaller cell, the
+// intruder at the study's V0 = 2.7 mm/s crossing the region of interest.
+constexpr const char* kBenchScene = R"(
+[cell]
+width = 0.100
+height = 0.100
+[intruder]
+start = [-0.035, 0.0]
+end = [0.005, 0.0]
+)";
+constexpr const char* kQuickScene = R"(
+[cell]
+width = 0.060
+height = 0.060
+[intruder]
+start = [-0.020, 0.0]
+end = [-0.004, 0.0]
+)";
+
+// All skips off: the reference integrates every grain, rebuilds every step and builds a
+// frame every step.
+const std::vector<std::string> kAllOff{"speed.sleep=false", "speed.skin_rebuild=false", "speed.frictionless_skip=false",
+                                       "speed.basal_skip=false", "speed.frame_skip=false"};
+
+std::vector<std::string> with(std::vector<std::string> base, std::initializer_list<std::string> more) {
+  base.insert(base.end(), more);
+  return base;
+}
+
+std::vector<std::string> all_off_but(const std::string& key) {
+  std::vector<std::string> out;
+  for (const auto& s : kAllOff)
+    if (s.rfind(key + "=", 0) != 0) out.push_back(s);
+  return out;
+}
+
+// Reads a CSV written by the reports into rows of named fields.
+std::vector<std::map<std::string, std::string>> read_csv(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw sim::RuntimeFailure("bench: the report " + path.string() + " is missing");
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> header;
+  {
+    std::stringstream ss(line);
+    std::string f;
+    while (std::getline(ss, f, ',')) header.push_back(f);
+  }
+  std::vector<std::map<std::string, std::string>> rows;
+  while (std::getline(in, line)) {
+    std::map<std::string, std::string> row;
+    std::stringstream ss(line);
+    std::string f;
+    for (std::size_t c = 0; c < header.size() && std::getline(ss, f, ','); ++c) row[header[c]] = f;
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+double number(const std::map<std::string, std::string>& row, const std::string& key) {
+  const auto it = row.find(key);
+  if (it == row.end() || it->second.empty()) return std::nan("");
+  return std::stod(it->second);
+}
+
+}  // namespace
+
+BenchPlan bench_plan(bool quick) {
+  BenchPlan plan;
+  plan.scene_toml = quick ? kQuickScene : kBenchScene;
+  auto& v = plan.variants;
+  v.push_back({"reference", kAllOff, 1});
+  if (!quick) {
+    for (const char* key : {"sleep", "skin_rebuild", "frictionless_skip", "basal_skip", "frame_skip"})
+      v.push_back({fmt::format("only {}", key), all_off_but(fmt::format("speed.{}", key)), 1});
+    v.push_back({"reference", kAllOff, 2});
+  } else {
+    v.push_back({"only sleep", all_off_but("speed.sleep"), 1});
+  }
+  v.push_back({"all skips", {}, 1});
+  v.push_back({"all skips", {}, 2});
+  for (const char* f : {"2", "3", "6"})
+    v.push_back({fmt::format("all skips, dt x{}", f), {fmt::format("run.dt={:.6g}", 3.2e-6 * std::stod(f))}, 1});
+  v.push_back({"all skips, dt auto", {"run.dt=auto"}, 1});
+  return plan;
+}
+
+std::vector<BenchResult> run_bench(const BenchPlan& plan, const std::filesystem::path& work_dir,
+                                   const std::function<void(const BenchResult&)>& on_result) {
+  std::filesystem::create_directories(work_dir);
+  // One relaxed packing for every run: pack and relax once with the reference settings,
+  // then start every variant from the same grain file (positions at rest).
+  const std::filesystem::path grains_csv = work_dir / "bench_grains.csv";
+  {
+    const sim::Scene scene = sim::load_scene_string(plan.scene_toml, "bench scene", {}, {});
+    sim::Simulation s(scene, sim::scene_to_toml(scene), 1);
+    s.prepare();
+    const auto& g = s.world().grains();
+    std::vector<sim::GrainInit> out;
+    for (std::size_t k = 0; k < g.size(); ++k) out.push_back({g.x[k], g.y[k], g.radius[k], 0.0, 0.0, 0.0});
+    sim::write_grain_file(grains_csv, out);
+  }
+  std::vector<BenchResult> results;
+  for (std::size_t i = 0; i < plan.variants.size(); ++i) {
+    const BenchVariant& v = plan.variants[i];
+    auto overrides = with(v.overrides, {"grains.file=" + grains_csv.string()});
+    const sim::Scene scene = sim::load_scene_string(plan.scene_toml, "bench scene", {}, overrides);
+    const std::filesystem::path dir = work_dir / fmt::format("run{:02}", i);
+    std::filesystem::create_directories(dir);
+    sim::Simulation sim(scene, sim::scene_to_toml(scene), v.threads);
+    sim.prepare();
+    FabricOptions fo;
+    fo.print_table = false;
+    fo.figures = false;
+    DragOptions dro;
+    dro.print_table = false;
+    dro.figures = false;
+    ChainReportOptions co;
+    co.figures = false;
+    co.print_summary = false;
+    FabricReport fabric(fo, dir);
+    DragReport drag(dro, dir);
+    ChainReport chains(co, dir);
+    sim::RunWriter writer(dir / "run.h5");
+    sim::EventBus bus;
+    for (sim::EventSink* s : std::initializer_list<sim::EventSink*>{&writer, &fabric, &drag, &chains}) bus.subscribe(*s);
+    const sim::RunSummary sum = sim.run(bus);
+
+    BenchResult r;
+    r.variant = v;
+    r.dt = sim.info().dt;
+    r.grains = sum.grains;
+    r.steps = sum.steps;
+    r.wall_seconds = sum.wall_seconds;
+    r.ns_per_grain_step = sum.ns_per_grain_step;
+    r.awake_fraction = sum.awake_fraction;
+    r.rebuilds = sum.neighbour_builds;
+    const auto ds = read_csv(dir / "drag" / "drag_summary.csv");
+    if (!ds.empty()) r.drag = {number(ds[0], "mean"), number(ds[0], "stderr")};
+    double w0 = 0.0, w1 = 0.0;
+    for (const auto& row : read_csv(dir / "fabric" / "fabric_summary.csv")) {
+      if (row.at("network") != "all" || row.at("region") != "roi") continue;
+      r.z = {number(row, "z_mean"), number(row, "z_stderr")};
+      r.rho = {number(row, "rho_mean"), number(row, "rho_stderr")};
+      w0 = number(row, "window_start");
+      w1 = number(row, "window_end");
+    }
+    std::vector<double> length;
+    for (const auto& row : read_csv(dir / "fabric" / "chain_length.csv")) {
+      const double t = number(row, "time");
+      if (t >= w0 && t <= w1) length.push_back(number(row, "length_over_dg"));
+    }
+    const graph::BlockAverage la = graph::block_average(length);
+    r.length = {la.mean, la.std_error};
+    double broken = 0.0;
+    for (const auto& row : read_csv(dir / "chains" / "chains.csv"))
+      if (!row.at("broken_time").empty()) broken += 1.0;
+    r.breaks = {broken, std::sqrt(broken)};
+    results.push_back(r);
+    if (on_result) on_result(r);
+  }
+  return results;
+}
+
+}  // namespace chainscope::apps
