@@ -140,7 +140,7 @@ void add_bench_command(CLI::App& app) {
   auto opts = std::make_shared<BenchOptions>();
   auto* cmd = app.add_subcommand("bench", "Run time against error: the bench scene with every skip off, then each skip, "
                                            "thread counts and larger time steps");
-  cmd->add_flag("--quick", opts->quick, "A two-minute version (smaller cell, shorter path, fewer variants)");
+  cmd->add_flag("--quick", opts->quick, "A short version (about 3 minutes: smaller cell, shorter path, fewer variants)");
   cmd->add_option("-o,--output", opts->output, "CSV of the results (default bench/results/<machine>.csv; PNG next to it)");
   cmd->add_option("--machine", opts->machine, "Machine name for the file and the rows (default: the host name)");
   cmd->add_option("--work-dir", opts->work_dir, "Folder for the runs' files (default: a new temporary folder)");

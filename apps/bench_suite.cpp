@@ -27,8 +27,8 @@ constexpr const char* kBenchScene = R"(
 width = 0.100
 height = 0.100
 [intruder]
-start = [-0.035, 0.0]
-end = [0.005, 0.0]
+start = [-0.015, 0.0]
+end = [0.0, 0.0]
 )";
 constexpr const char* kQuickScene = R"(
 [cell]
@@ -93,11 +93,11 @@ BenchPlan bench_plan(bool quick) {
   auto& v = plan.variants;
   v.push_back({"reference", kAllOff, 1});
   if (!quick) {
-    for (const char* key : {"sleep", "skin_rebuild", "frictionless_skip", "basal_skip", "frame_skip"})
+    v.push_back({"reference, x0 + 1e-10 m", kAllOff, 1, 1e-10});
+    // frictionless_skip and basal_skip do nothing in the base physics (friction > 0, basal
+    // friction on); their exactness is shown by the tests (Skips.*), so they are not run.
+    for (const char* key : {"sleep", "skin_rebuild", "frame_skip"})
       v.push_back({fmt::format("only {}", key), all_off_but(fmt::format("speed.{}", key)), 1});
-    v.push_back({"reference", kAllOff, 2});
-  } else {
-    v.push_back({"only sleep", all_off_but("speed.sleep"), 1});
   }
   v.push_back({"all skips", {}, 1});
   v.push_back({"all skips", {}, 2});
@@ -125,7 +125,14 @@ std::vector<BenchResult> run_bench(const BenchPlan& plan, const std::filesystem:
   std::vector<BenchResult> results;
   for (std::size_t i = 0; i < plan.variants.size(); ++i) {
     const BenchVariant& v = plan.variants[i];
-    auto overrides = with(v.overrides, {"grains.file=" + grains_csv.string()});
+    std::filesystem::path grains = grains_csv;
+    if (v.perturbation != 0.0) {
+      auto g = sim::read_grain_file(grains_csv);
+      g.front().x += v.perturbation;
+      grains = work_dir / fmt::format("bench_grains_{:02}.csv", i);
+      sim::write_grain_file(grains, g);
+    }
+    auto overrides = with(v.overrides, {"grains.file=" + grains.string()});
     const sim::Scene scene = sim::load_scene_string(plan.scene_toml, "bench scene", {}, overrides);
     const std::filesystem::path dir = work_dir / fmt::format("run{:02}", i);
     std::filesystem::create_directories(dir);

@@ -23,6 +23,10 @@ struct BenchVariant {
   std::string name;
   std::vector<std::string> overrides;  // --set KEY=VALUE on top of the bench scene
   int threads = 1;
+  // Moves the first grain by this much (m) before the run: a reference run that differs
+  // only at round-off level shows how far chaos alone carries the averages (the floor
+  // against which every other error must be read).
+  double perturbation = 0.0;
 };
 
 struct BenchResult {
@@ -43,7 +47,7 @@ struct BenchPlan {
   std::vector<BenchVariant> variants;  // the first is the reference
 };
 
-// The full plan (about 15 minutes here) or the quick one (about 2 minutes).
+// The full plan (about 12 minutes here) or the quick one (about 3 minutes).
 BenchPlan bench_plan(bool quick);
 
 // Runs every variant in `work_dir` (created; run files and reports go there). `on_result`

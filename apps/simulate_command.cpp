@@ -1,6 +1,7 @@
 // chainscope simulate [SCENE.toml] [-o run.h5] [--set KEY=VALUE]... [--threads N]
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <memory>
 
@@ -89,6 +90,8 @@ void run_simulate(const SimulateOptions& o) {
              s.mean_drag, info.intruder_floor_friction, s.mean_held_fraction);
   fmt::print("awake fraction {:.3f} ({} wake-ups{})\n", s.awake_fraction, s.wakes,
              scene.speed.sleep ? "" : "; sleeping off");
+  fmt::print("memory: {:.0f} bytes per grain (simulator state)\n",
+             static_cast<double>(s.memory_bytes) / static_cast<double>(std::max<std::size_t>(1, s.grains)));
   fmt::print("run file: {}\n", out.string());
 }
 

@@ -216,6 +216,7 @@ RunSummary Simulation::run(EventSink& sink, const ProgressFn& progress) {
                        std::max(1.0, static_cast<double>(sum.steps) * static_cast<double>(sum.grains));
   sum.wakes = w.wake_count() - wakes0;
   sum.idle_frame_contacts = idle_contacts;
+  sum.memory_bytes = w.memory_bytes();
   bus.on_finish();
   return sum;
 }

@@ -14,9 +14,6 @@ namespace chainscope::sim {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-// Below this many grains (or pairs) a loop runs on one thread: a parallel region costs
-// microseconds, more than the work. Results are the same either way.
-constexpr std::int64_t kParallelMin = 256;
 
 // Lowest-index offender wins, so the report does not depend on the thread count.
 void note_blow_up(BlowUp& b, std::string what, std::int64_t body, std::int64_t other) {
@@ -158,7 +155,7 @@ double World::kick_drift() {
   const double* __restrict ii = g.inv_inertia.data();
   const double* __restrict xr = g.x_ref.data();
   const double* __restrict yr = g.y_ref.data();
-#pragma omp parallel for schedule(static) reduction(max : max_disp2) if (n >= kParallelMin)
+#pragma omp parallel for schedule(static) reduction(max : max_disp2) if (n >= parallel_min_)
   for (std::int64_t q = 0; q < n; ++q) {
     const std::int64_t k = All ? q : list[q];
     vx[k] += h * fx[k] * im[k];
@@ -229,7 +226,7 @@ void World::pair_forces(bool record) {
   const double max_overlap = max_overlap_;
   const double now = time();
   const std::int64_t step_now = step_;
-  const int threads = m >= kParallelMin ? static_cast<int>(thread_events_.size()) : 1;
+  const int threads = m >= parallel_min_ ? static_cast<int>(thread_events_.size()) : 1;
   const bool update_history = update_history_;
   // Setup evaluation (initialize): forces from the history as it is, not advanced.
   const double history_dt = update_history ? dt : 0.0;
@@ -441,7 +438,7 @@ void World::finish_step(double h) {
   std::uint8_t* __restrict held_flag = g.held.data();
   std::uint8_t* __restrict asleep = g.asleep.data();
   std::uint32_t* __restrict still_steps = g.still_steps.data();
-#pragma omp parallel for schedule(static) reduction(min : bad) reduction(+ : woke) if (n >= kParallelMin)
+#pragma omp parallel for schedule(static) reduction(min : bad) reduction(+ : woke) if (n >= parallel_min_)
   for (std::int64_t q = 0; q < n; ++q) {
     const std::int64_t k = All ? q : list[q];
     // Gather in a fixed order: pairs where the grain is first, then second, then boundaries.

@@ -78,6 +78,12 @@ class World {
   std::size_t asleep_count() const;
   std::int64_t awake_grain_steps() const { return awake_grain_steps_; }
   std::int64_t wake_count() const { return wakes_; }
+  // Below this many grains (or pairs) a loop runs on one thread: on this kind of machine a
+  // parallel region with its barrier costs more than a few thousand items of work (measured:
+  // 2 threads slower than 1 on the sleeping base case at 256 or 1024). Results are the same
+  // either way; tests lower it to run the parallel paths on small scenes.
+  static void set_parallel_min(std::int64_t items) { parallel_min_ = items; }
+  static std::int64_t parallel_min() { return parallel_min_; }
   // Wakes a sleeping grain (before its state is changed from outside, e.g. by a test).
   void wake(std::size_t grain);
 
@@ -124,12 +130,13 @@ class World {
   bool intruder_moving_ = false;
   PairLaw grain_grain_, grain_wall_, grain_intruder_;
   BasalLaw basal_;
+  inline static std::int64_t parallel_min_ = 4096;
   double max_overlap_ = 0.2;
   Scene::Speed speed_;
   std::int64_t sleep_delay_steps_ = 1;
   // Sleep decisions are taken every this many steps (on a recorded step, so the forces
   // frozen with a sleeping pair are the ones its records show).
-  std::int64_t sleep_check_every_ = 64;
+  std::int64_t sleep_check_every_ = 128;
   std::vector<std::uint32_t> awake_;          // awake grains, increasing
   std::vector<std::uint32_t> active_;         // awake grains and sleepers with an active pair
   std::vector<std::uint32_t> active_pairs_;   // grain pairs with an awake grain

@@ -4,7 +4,9 @@
 #include <omp.h>
 
 #include <cmath>
+#include <cstring>
 #include <random>
+#include <tuple>
 
 #include "common/test_scenes.hpp"
 #include "common/tolerance.hpp"
@@ -101,8 +103,10 @@ TEST(Invariants, MomentumIsConservedWithoutWalls) {
 }
 
 // Same scene, 1 and 2 threads: every number of every frame identical to the last bit.
-// 3000 grains: enough for every loop to run in parallel.
+// 3000 grains, every loop in parallel (the threshold lowered for the test).
 TEST(Invariants, ThreadCountDoesNotChangeResults) {
+  const std::int64_t parallel_min = sim::World::parallel_min();
+  sim::World::set_parallel_min(64);
   sim::Scene s = isolated_scene(0.4);
   s.basal.scale = 1.0;
   s.intruder.enabled = true;
@@ -130,6 +134,7 @@ TEST(Invariants, ThreadCountDoesNotChangeResults) {
   const auto [f1, e1] = run(1);
   const auto [f2, e2] = run(2);
   omp_set_num_threads(before);
+  sim::World::set_parallel_min(parallel_min);
   ASSERT_EQ(f1.size(), f2.size());
   for (std::size_t k = 0; k < f1.size(); ++k) {
     EXPECT_EQ(f1[k].position, f2[k].position) << "frame " << k;
@@ -140,6 +145,60 @@ TEST(Invariants, ThreadCountDoesNotChangeResults) {
   }
   ASSERT_EQ(e1.size(), e2.size());
   EXPECT_GT(e1.size(), 0u);
+  for (std::size_t k = 0; k < e1.size(); ++k) {
+    EXPECT_EQ(e1[k].step, e2[k].step);
+    EXPECT_EQ(e1[k].body_a, e2[k].body_a);
+    EXPECT_EQ(e1[k].body_b, e2[k].body_b);
+  }
+}
+
+// The same with sleeping at work: grains come to rest, fall asleep and are woken by the
+// intruder, and the index lists of awake grains and active pairs are long enough for
+// every loop to run in parallel.
+TEST(Invariants, ThreadCountDoesNotChangeResultsWhileGrainsSleepAndWake) {
+  sim::Scene s = isolated_scene(0.3);
+  s.basal.scale = 1.0;
+  s.intruder.enabled = true;
+  s.intruder.start = {-0.1, 0.0};
+  s.intruder.end = {0.1, 0.0};
+  s.intruder.speed = 0.2;
+  const auto gas = random_gas(1500, 0.15, 0.01, 5);  // area fraction 0.27
+  const std::int64_t parallel_min = sim::World::parallel_min();
+  sim::World::set_parallel_min(64);  // the index lists are short: run them in parallel anyway
+  auto run = [&](int threads) {
+    omp_set_num_threads(threads);
+    sim::World w(s, gas, 3.2e-6);
+    w.set_intruder_moving(true);
+    w.initialize();
+    std::vector<sim::Frame> frames;
+    std::vector<sim::ContactEvent> events;
+    for (int k = 1; k <= 12000; ++k) {
+      const bool rec = k % 1000 == 0;
+      w.step(rec);
+      events.insert(events.end(), w.events().begin(), w.events().end());
+      w.clear_events();
+      if (rec) frames.push_back(w.make_frame(frames.size()));
+    }
+    return std::tuple{frames, events, w.asleep_count(), w.wake_count()};
+  };
+  const int before = omp_get_max_threads();
+  const auto [f1, e1, asleep1, wakes1] = run(1);
+  const auto [f2, e2, asleep2, wakes2] = run(2);
+  omp_set_num_threads(before);
+  sim::World::set_parallel_min(parallel_min);
+  EXPECT_GT(asleep1, 500u);
+  EXPECT_GT(wakes1, 20);
+  EXPECT_EQ(asleep1, asleep2);
+  EXPECT_EQ(wakes1, wakes2);
+  ASSERT_EQ(f1.size(), f2.size());
+  for (std::size_t k = 0; k < f1.size(); ++k) {
+    EXPECT_EQ(f1[k].position, f2[k].position) << "frame " << k;
+    EXPECT_EQ(f1[k].velocity, f2[k].velocity);
+    EXPECT_EQ(f1[k].angle, f2[k].angle);
+    ASSERT_EQ(f1[k].contacts.size(), f2[k].contacts.size());
+    EXPECT_EQ(0, std::memcmp(f1[k].contacts.data(), f2[k].contacts.data(), f1[k].contacts.size() * sizeof(sim::ContactRecord)));
+  }
+  ASSERT_EQ(e1.size(), e2.size());
   for (std::size_t k = 0; k < e1.size(); ++k) {
     EXPECT_EQ(e1[k].step, e2[k].step);
     EXPECT_EQ(e1[k].body_a, e2[k].body_a);
