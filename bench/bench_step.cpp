@@ -1,6 +1,8 @@
 // Google Benchmark of the simulator kernel: one full velocity-Verlet step of the relaxed
-// base-case packing (about 7,900 grains at phi = 0.76, dt = 3.2e-6 s), every grain
-// integrated. Reports ns per grain-step. The packing is generated once and cached next to
+// base-case packing (about 7,900 grains at phi = 0.76, dt = 3.2e-6 s). BM_Step integrates
+// every grain (sleeping off: the "full integration" of the bars); BM_StepSleeping
+// is the same with the default skips, after the packing has fallen asleep, so it measures
+// what a resting region costs. Reports ns per grain-step. The packing is generated once and cached next to
 // the binary (base_case_packing.csv) so profiling runs start at once.
 #include <benchmark/benchmark.h>
 #include <omp.h>
@@ -27,13 +29,15 @@ const std::vector<sim::GrainInit>& base_case_grains() {
   return grains;
 }
 
-void BM_Step(benchmark::State& state) {
+void run_steps(benchmark::State& state, bool sleep) {
   omp_set_num_threads(static_cast<int>(state.range(0)));
   sim::Scene scene;
+  scene.speed.sleep = sleep;
   sim::World world(scene, base_case_grains(), 3.2e-6);
   world.set_intruder_moving(true);
   world.initialize();
-  // Every grain integrated: no sleeping exists yet, held grains still cost a full step.
+  if (sleep)
+    for (int k = 0; k < 2000; ++k) world.step(false);  // past the sleep delay
   for (auto _ : state) {
     world.step(false);
     world.clear_events();
@@ -45,9 +49,14 @@ void BM_Step(benchmark::State& state) {
   state.counters["ns_per_grain_step"] =
       benchmark::Counter(grains * static_cast<double>(state.iterations()) * 1e-9,
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["awake"] = static_cast<double>(grains - static_cast<double>(world.asleep_count()));
 }
 
+void BM_Step(benchmark::State& state) { run_steps(state, false); }
+void BM_StepSleeping(benchmark::State& state) { run_steps(state, true); }
+
 BENCHMARK(BM_Step)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMicrosecond)->MinTime(2.0);
+BENCHMARK(BM_StepSleeping)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMicrosecond)->MinTime(2.0);
 
 }  // namespace
 

@@ -14,7 +14,7 @@ root="$(cd "$here/.." && pwd)"
 rounds="${1:-5}"
 steps="${2:-20000}"
 dt=3.2e-6
-bin="$root/build/release/chainscope"
+bin="${CHAINSCOPE_BIN:-$root/build/release/chainscope}"  # or a build of your own
 [ -x "$bin" ] || bash "$root/scripts/build.sh" release >/dev/null
 command -v lmp >/dev/null || { echo "lammps is missing: apt-get install -y lammps" >&2; exit 1; }
 work="$(mktemp -d)"

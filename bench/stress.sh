@@ -10,7 +10,7 @@ set -uo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 root="$(cd "$here/.." && pwd)"
 what="${1:-all}"
-bin="$root/build/release/chainscope"
+bin="${CHAINSCOPE_BIN:-$root/build/release/chainscope}"  # or a build of your own
 [ -x "$bin" ] || bash "$root/scripts/build.sh" release >/dev/null
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
