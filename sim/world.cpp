@@ -535,11 +535,13 @@ void World::build_active_lists() {
   // sleepers and sleepers' wall pairs are frozen.
   in_awake_.assign(n, 0);
   in_active_.assign(n, 0);
+  in_active_pair_.assign(p.size(), 0);
   for (const std::uint32_t k : awake_) in_awake_[k] = in_active_[k] = 1;
   for (std::size_t k = 0; k < p.size(); ++k) {
     const std::uint32_t a = p.i[k], b = p.j[k];
     if (g.asleep[a] && g.asleep[b]) continue;
     active_pairs_.push_back(static_cast<std::uint32_t>(k));
+    in_active_pair_[k] = 1;
     if (p.touching[k]) in_active_[a] = in_active_[b] = 1;
   }
   for (std::size_t k = 0; k < bp.size(); ++k) {
@@ -570,11 +572,15 @@ void World::add_awake(std::uint32_t k) {
   awake_.push_back(k);
   add_active(k);
   lists_unsorted_ = true;
-  // Its pairs with sleepers were frozen: now computed, and touched sleepers finished.
+  // Its frozen pairs are computed from now on, and the sleepers it touches finished. (A
+  // flag per pair, not the partner's state: two sleepers woken on the same step share a
+  // pair that neither may skip.)
   const auto pair = [&](std::uint32_t s, std::uint32_t other) {
-    if (!g.asleep[other]) return;  // already active (the other grain is awake)
-    active_pairs_.push_back(s);
-    if (p.touching[s]) add_active(other);
+    if (!in_active_pair_[s]) {
+      in_active_pair_[s] = 1;
+      active_pairs_.push_back(s);
+    }
+    if (p.touching[s] && g.asleep[other]) add_active(other);
   };
   for (std::uint32_t s = p.first_begin[k]; s < p.first_begin[k + 1]; ++s) pair(s, p.j[s]);
   for (std::uint32_t s = p.second_begin[k]; s < p.second_begin[k + 1]; ++s) pair(p.second_pair[s], p.i[p.second_pair[s]]);
@@ -746,7 +752,7 @@ std::size_t World::memory_bytes() const {
     total += v->capacity() * sizeof(double);
   total += g.held.capacity() + g.asleep.capacity() + g.still_steps.capacity() * sizeof(std::uint32_t);
   total += (awake_.capacity() + active_.capacity() + active_pairs_.capacity() + active_boundary_.capacity()) *
-               sizeof(std::uint32_t) + mark_.capacity() + in_awake_.capacity() + in_active_.capacity() +
+               sizeof(std::uint32_t) + mark_.capacity() + in_awake_.capacity() + in_active_.capacity() + in_active_pair_.capacity() +
            spinners_.capacity() * sizeof(std::uint32_t);
   return total + neighbours_.memory_bytes();
 }

@@ -144,6 +144,7 @@ class World {
   std::vector<std::uint32_t> spinners_;       // sleepers without contacts that still turn
   std::vector<std::uint8_t> mark_;            // scratch per grain
   std::vector<std::uint8_t> in_awake_, in_active_;  // membership of awake_ and active_
+  std::vector<std::uint8_t> in_active_pair_;        // membership of active_pairs_
   bool lists_dirty_ = true;
   bool lists_unsorted_ = false;  // grown by add_awake since the last full build
   std::int64_t awake_grain_steps_ = 0;

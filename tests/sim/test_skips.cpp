@@ -6,6 +6,7 @@
 #include <random>
 
 #include "common/test_scenes.hpp"
+#include "sim/packing.hpp"
 #include "sim/world.hpp"
 
 namespace chainscope {
@@ -87,6 +88,45 @@ TEST(Skips, RebuildingOnlyAfterHalfASkinIsExactAndCounted) {
   EXPECT_EQ(builds_off, 20001);  // every step, and the first build
   EXPECT_GT(builds_on, 1);
   EXPECT_LT(builds_on, builds_off / 20);
+}
+
+}  // namespace
+}  // namespace chainscope
+
+namespace chainscope {
+namespace {
+
+// With sleeping at its default threshold, the index lists of awake grains and active pairs
+// are grown in place between full builds; rebuilding the neighbour list (and so the lists)
+// every step must give the same run. (Two sleepers woken on the same step once kept their
+// shared pair frozen until the next full build.)
+TEST(Skips, SleepingListsGrownInPlaceEqualFreshOnes) {
+  // The bench scene: the base case's physics in a 100 mm cell, the intruder at 2.7 mm/s.
+  Scene on;
+  on.cell.width = on.cell.height = 0.1;
+  on.intruder.start = {-0.015, 0.0};
+  on.intruder.end = {0.0, 0.0};
+  Scene off = on;
+  off.speed.skin_rebuild = false;
+  const std::vector<GrainInit> grains = sim::generate_packing(on);
+  World wa(on, grains, 3.2e-6), wb(off, grains, 3.2e-6);
+  for (World* w : {&wa, &wb}) {
+    w->set_intruder_moving(true);
+    w->initialize(true);
+  }
+  for (int k = 1; k <= 80000; ++k) {
+    wa.step(false);
+    wb.step(false);
+    ASSERT_EQ(wa.events().size(), wb.events().size()) << "step " << k;
+    wa.clear_events();
+    wb.clear_events();
+  }
+  for (std::size_t k = 0; k < grains.size(); ++k) {
+    ASSERT_EQ(wa.grains().x[k], wb.grains().x[k]) << "grain " << k;
+    ASSERT_EQ(wa.grains().omega[k], wb.grains().omega[k]) << "grain " << k;
+  }
+  EXPECT_GT(wa.wake_count(), 5);
+  EXPECT_GT(wa.asleep_count(), 10u);
 }
 
 }  // namespace
