@@ -121,6 +121,7 @@ void World::initialize(bool record) {
   blow_up_ = {};
   update_intruder();
   neighbours_.build(grains_, walls_, intruder_);
+  count_contacts();
   // Every grain starts awake.
   std::fill(grains_.asleep.begin(), grains_.asleep.end(), 0);
   std::fill(grains_.still_steps.begin(), grains_.still_steps.end(), 0);
@@ -185,6 +186,7 @@ void World::step(bool record) {
   update_intruder();
   if (!speed_.skin_rebuild || neighbours_.needs_rebuild(grains_, intruder_, max_disp2)) {
     neighbours_.build(grains_, walls_, intruder_);
+    count_contacts();
     build_active_lists();
   }
   compute_forces(record);
@@ -200,9 +202,33 @@ void World::compute_forces(bool record) {
     pair_forces<false>(record);
   const std::size_t boundary_event = events_.size();
   boundary_forces(record);
+  update_contact_counts(first_event);
   if (!all_awake()) {
     if (lists_unsorted_) sort_events(first_event, boundary_event);
     wake_from_events(first_event);
+  }
+}
+
+void World::count_contacts() {
+  const GrainPairs& p = neighbours_.pairs();
+  const BoundaryPairs& bp = neighbours_.boundary();
+  contacts_.assign(grains_.size(), 0);
+  for (std::size_t k = 0; k < p.size(); ++k)
+    if (p.touching[k]) {
+      ++contacts_[p.i[k]];
+      ++contacts_[p.j[k]];
+    }
+  for (std::size_t k = 0; k < bp.size(); ++k)
+    if (bp.touching[k]) ++contacts_[bp.grain[k]];
+}
+
+void World::update_contact_counts(std::size_t first_event) {
+  const auto n = static_cast<std::int64_t>(grains_.size());
+  for (std::size_t e = first_event; e < events_.size(); ++e) {
+    const ContactEvent& ev = events_[e];
+    const int change = ev.kind == ContactEventKind::kMade ? 1 : -1;
+    contacts_[ev.body_a] = static_cast<std::uint16_t>(contacts_[ev.body_a] + change);
+    if (ev.body_b >= 0 && ev.body_b < n) contacts_[ev.body_b] = static_cast<std::uint16_t>(contacts_[ev.body_b] + change);
   }
 }
 
@@ -416,6 +442,7 @@ void World::finish_step(double h) {
   const std::uint32_t* __restrict second = p.second_begin.data();
   const std::uint32_t* __restrict second_pair = p.second_pair.data();
   const std::uint32_t* __restrict bbegin = bp.grain_begin.data();
+  const std::uint16_t* __restrict touches = contacts_.data();
   const double* __restrict pfx = p.fx.data();
   const double* __restrict pfy = p.fy.data();
   const double* __restrict pti = p.torque_i.data();
@@ -444,21 +471,23 @@ void World::finish_step(double h) {
     // Gather in a fixed order: pairs where the grain is first, then second, then boundaries.
     // Sleeping pairs keep the forces they had when they fell asleep.
     double fx = 0.0, fy = 0.0, tq = 0.0;
-    for (std::uint32_t s = first[k]; s < first[k + 1]; ++s) {
-      fx += pfx[s];
-      fy += pfy[s];
-      tq += pti[s];
-    }
-    for (std::uint32_t s = second[k]; s < second[k + 1]; ++s) {
-      const std::uint32_t c = second_pair[s];
-      fx -= pfx[c];
-      fy -= pfy[c];
-      tq += ptj[c];
-    }
-    for (std::uint32_t s = bbegin[k]; s < bbegin[k + 1]; ++s) {
-      fx += bfx[s];
-      fy += bfy[s];
-      tq += btq[s];
+    if (touches[k] != 0) {
+      for (std::uint32_t s = first[k]; s < first[k + 1]; ++s) {
+        fx += pfx[s];
+        fy += pfy[s];
+        tq += pti[s];
+      }
+      for (std::uint32_t s = second[k]; s < second[k + 1]; ++s) {
+        const std::uint32_t c = second_pair[s];
+        fx -= pfx[c];
+        fy -= pfy[c];
+        tq += ptj[c];
+      }
+      for (std::uint32_t s = bbegin[k]; s < bbegin[k + 1]; ++s) {
+        fx += bfx[s];
+        fy += bfy[s];
+        tq += btq[s];
+      }
     }
     cfx[k] = fx;
     cfy[k] = fy;
@@ -751,6 +780,7 @@ std::size_t World::memory_bytes() const {
                         &g.inv_mass, &g.inv_inertia, &g.angle, &g.mass, &g.x_ref, &g.y_ref})
     total += v->capacity() * sizeof(double);
   total += g.held.capacity() + g.asleep.capacity() + g.still_steps.capacity() * sizeof(std::uint32_t);
+  total += contacts_.capacity() * sizeof(std::uint16_t);
   total += (awake_.capacity() + active_.capacity() + active_pairs_.capacity() + active_boundary_.capacity()) *
                sizeof(std::uint32_t) + mark_.capacity() + in_awake_.capacity() + in_active_.capacity() + in_active_pair_.capacity() +
            spinners_.capacity() * sizeof(std::uint32_t);

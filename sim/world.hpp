@@ -116,6 +116,11 @@ class World {
   // are not sorted).
   void sort_events(std::size_t first, std::size_t boundary_first);
   void fall_asleep();
+  // Contacts per grain (grain pairs and boundaries), counted afresh at every neighbour build
+  // and kept up by the contact events: a grain without any has zero contact force, and its
+  // gather is skipped (exact: every force slot of a pair that does not touch is zero).
+  void count_contacts();
+  void update_contact_counts(std::size_t first_event);
   bool all_awake() const { return awake_.size() == grains_.size(); }
 
   double dt_;
@@ -142,6 +147,7 @@ class World {
   std::vector<std::uint32_t> active_pairs_;   // grain pairs with an awake grain
   std::vector<std::uint32_t> active_boundary_;  // boundary pairs of awake grains, and every intruder pair
   std::vector<std::uint32_t> spinners_;       // sleepers without contacts that still turn
+  std::vector<std::uint16_t> contacts_;       // touching pairs and boundaries per grain
   std::vector<std::uint8_t> mark_;            // scratch per grain
   std::vector<std::uint8_t> in_awake_, in_active_;  // membership of awake_ and active_
   std::vector<std::uint8_t> in_active_pair_;        // membership of active_pairs_
