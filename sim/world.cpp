@@ -93,8 +93,6 @@ World::World(const Scene& scene, const std::vector<GrainInit>& grains, double dt
     intruder_speed_ = scene.intruder.speed;
   }
   update_intruder();
-  thread_events_.resize(static_cast<std::size_t>(std::max(1, omp_get_max_threads())));
-  thread_blow_.resize(thread_events_.size());
 }
 
 void World::reset_clock() { step_ = 0; update_intruder(); }
@@ -156,18 +154,32 @@ double World::kick_drift() {
   const double* __restrict ii = g.inv_inertia.data();
   const double* __restrict xr = g.x_ref.data();
   const double* __restrict yr = g.y_ref.data();
-#pragma omp parallel for schedule(static) reduction(max : max_disp2) if (n >= parallel_min_)
-  for (std::int64_t q = 0; q < n; ++q) {
-    const std::int64_t k = All ? q : list[q];
-    vx[k] += h * fx[k] * im[k];
-    vy[k] += h * fy[k] * im[k];
-    om[k] += h * tq[k] * ii[k];
-    x[k] += dt * vx[k];
-    y[k] += dt * vy[k];
-    ang[k] += dt * om[k];
-    const double dx = x[k] - xr[k], dy = y[k] - yr[k];
-    max_disp2 = std::max(max_disp2, dx * dx + dy * dy);
+  const int threads = thread_count(n);
+  WorkSplit& split = split_[kKickSplit];
+  split.start(threads);
+#pragma omp parallel num_threads(threads) reduction(max : max_disp2)
+  {
+    const int tid = omp_get_thread_num();
+    const double start = omp_get_wtime();
+    std::int64_t begin, end;
+    split.range(tid, n, begin, end);
+    double local = 0.0;
+#pragma omp simd reduction(max : local)
+    for (std::int64_t q = begin; q < end; ++q) {
+      const std::int64_t k = All ? q : list[q];
+      vx[k] += h * fx[k] * im[k];
+      vy[k] += h * fy[k] * im[k];
+      om[k] += h * tq[k] * ii[k];
+      x[k] += dt * vx[k];
+      y[k] += dt * vy[k];
+      ang[k] += dt * om[k];
+      const double dx = x[k] - xr[k], dy = y[k] - yr[k];
+      local = std::max(local, dx * dx + dy * dy);
+    }
+    max_disp2 = std::max(max_disp2, local);
+    split.record(tid, omp_get_wtime() - start);
   }
+  split.finish();
   // Sleeping free spinners turn on: the same update as an awake held grain with no torque.
   if (!All)
     for (const std::uint32_t k : spinners_)
@@ -252,23 +264,34 @@ void World::pair_forces(bool record) {
   const double max_overlap = max_overlap_;
   const double now = time();
   const std::int64_t step_now = step_;
-  const int threads = m >= parallel_min_ ? static_cast<int>(thread_events_.size()) : 1;
   const bool update_history = update_history_;
   // Setup evaluation (initialize): forces from the history as it is, not advanced.
   const double history_dt = update_history ? dt : 0.0;
-  for (auto& e : thread_events_) e.clear();
-  for (auto& b : thread_blow_) b.detected = false;
+  // Fixed chunks of pairs, handed out to threads as they come free (the two cores of a
+  // shared machine are rarely equally fast); each chunk keeps its own events and blow-up,
+  // and concatenating them in chunk order gives the serial order for any thread count.
+  const int threads = thread_count(m);
+  if (thread_events_.size() < static_cast<std::size_t>(threads)) {
+    thread_events_.resize(static_cast<std::size_t>(threads));
+    thread_blow_.resize(static_cast<std::size_t>(threads));
+  }
+  WorkSplit& split = split_[kPairSplit];
+  split.start(threads);
+  auto& thread_events = thread_events_;
   auto& thread_blow = thread_blow_;
 
 #pragma omp parallel num_threads(threads)
   {
     const int tid = omp_get_thread_num();
-    const int nt = omp_get_num_threads();
-    // Contiguous chunks in thread order: concatenating the per-thread event lists gives
-    // the serial order for any thread count.
-    const std::int64_t begin = m * tid / nt, end = m * (tid + 1) / nt;
-    auto& ev = thread_events_[static_cast<std::size_t>(tid)];
+    const double start = omp_get_wtime();
+    // Contiguous ranges in thread order: concatenating the per-thread event lists gives
+    // the serial order for any thread count and any split.
+    std::int64_t begin, end;
+    split.range(tid, m, begin, end);
+    auto& ev = thread_events[static_cast<std::size_t>(tid)];
+    ev.clear();
     BlowUp& blow = thread_blow[static_cast<std::size_t>(tid)];
+    blow.detected = false;
     const double* __restrict x = g.x.data();
     const double* __restrict y = g.y.data();
     const double* __restrict vx = g.vx.data();
@@ -335,12 +358,15 @@ void World::pair_forces(bool record) {
                                        a, b, overlap / std::min(rad[a], rad[b]), max_overlap),
                      a, b);
     }
+    split.record(tid, omp_get_wtime() - start);
   }
-  for (auto& e : thread_events_) {
+  split.finish();
+  for (int t = 0; t < threads; ++t) {
+    const auto& e = thread_events_[static_cast<std::size_t>(t)];
     events_.insert(events_.end(), e.begin(), e.end());
-  }
-  for (const auto& b : thread_blow)
+    const BlowUp& b = thread_blow_[static_cast<std::size_t>(t)];
     if (b.detected) note_blow_up(blow_up_, b.what, b.body, b.other);
+  }
 }
 
 void World::boundary_forces(bool record) {
@@ -465,73 +491,84 @@ void World::finish_step(double h) {
   std::uint8_t* __restrict held_flag = g.held.data();
   std::uint8_t* __restrict asleep = g.asleep.data();
   std::uint32_t* __restrict still_steps = g.still_steps.data();
-#pragma omp parallel for schedule(static) reduction(min : bad) reduction(+ : woke) if (n >= parallel_min_)
-  for (std::int64_t q = 0; q < n; ++q) {
-    const std::int64_t k = All ? q : list[q];
-    // Gather in a fixed order: pairs where the grain is first, then second, then boundaries.
-    // Sleeping pairs keep the forces they had when they fell asleep.
-    double fx = 0.0, fy = 0.0, tq = 0.0;
-    if (touches[k] != 0) {
-      for (std::uint32_t s = first[k]; s < first[k + 1]; ++s) {
-        fx += pfx[s];
-        fy += pfy[s];
-        tq += pti[s];
+  const int threads = thread_count(n);
+  WorkSplit& split = split_[kFinishSplit];
+  split.start(threads);
+#pragma omp parallel num_threads(threads) reduction(min : bad) reduction(+ : woke)
+  {
+    const int tid = omp_get_thread_num();
+    const double start = omp_get_wtime();
+    std::int64_t begin, end;
+    split.range(tid, n, begin, end);
+    for (std::int64_t q = begin; q < end; ++q) {
+      const std::int64_t k = All ? q : list[q];
+      // Gather in a fixed order: pairs where the grain is first, then second, then boundaries.
+      // Sleeping pairs keep the forces they had when they fell asleep.
+      double fx = 0.0, fy = 0.0, tq = 0.0;
+      if (touches[k] != 0) {
+        for (std::uint32_t s = first[k]; s < first[k + 1]; ++s) {
+          fx += pfx[s];
+          fy += pfy[s];
+          tq += pti[s];
+        }
+        for (std::uint32_t s = second[k]; s < second[k + 1]; ++s) {
+          const std::uint32_t c = second_pair[s];
+          fx -= pfx[c];
+          fy -= pfy[c];
+          tq += ptj[c];
+        }
+        for (std::uint32_t s = bbegin[k]; s < bbegin[k + 1]; ++s) {
+          fx += bfx[s];
+          fy += bfy[s];
+          tq += btq[s];
+        }
       }
-      for (std::uint32_t s = second[k]; s < second[k + 1]; ++s) {
-        const std::uint32_t c = second_pair[s];
-        fx -= pfx[c];
-        fy -= pfy[c];
-        tq += ptj[c];
+      cfx[k] = fx;
+      cfy[k] = fy;
+      if (!All && asleep[k]) {
+        // A sleeper next to awake grains stays asleep while static friction holds it and its
+        // torque could not turn it past the still speed within the sleep delay; else it
+        // wakes and takes this step as an awake grain (its v = omega = 0 are exact).
+        const double limit = basal.static_force * mass[k];
+        const bool holds = basal_on && fx * fx + fy * fy <= limit * limit;
+        const bool turns = std::fabs(tq) * ii[k] * rad[k] * delay > still_speed;
+        if (holds && !turns) continue;
+        asleep[k] = 0;
+        still_steps[k] = 0;
+        ++woke;
       }
-      for (std::uint32_t s = bbegin[k]; s < bbegin[k + 1]; ++s) {
-        fx += bfx[s];
-        fy += bfy[s];
-        tq += btq[s];
+      torque[k] = tq;
+      bool held = false;
+      if (basal_work) {
+        const BasalOutcome o = apply_basal(basal, mass[k], vx[k], vy[k], fx, fy);
+        fx = o.fx;
+        fy = o.fy;
+        held = basal_on && o.held;
       }
+      gfx[k] = fx;
+      gfy[k] = fy;
+      held_flag[k] = held;
+      if (held) {
+        vx[k] = 0.0;
+        vy[k] = 0.0;
+      } else {
+        vx[k] += h * fx * im[k];
+        vy[k] += h * fy * im[k];
+      }
+      om[k] += h * tq * ii[k];
+      if (sleep_on) {
+        // Still: held, and neither turning nor pushed to turn faster than the still speed; or
+        // held with no contact load at all (a free spinner: only its angle changes, exactly).
+        const bool unloaded = fx == 0.0 && fy == 0.0 && tq == 0.0 && cfx[k] == 0.0 && cfy[k] == 0.0;
+        const bool still = held && (unloaded || (std::fabs(om[k]) * rad[k] <= still_speed &&
+                                                 std::fabs(tq) * ii[k] * rad[k] * delay <= still_speed));
+        still_steps[k] = still ? std::min<std::uint32_t>(still_steps[k] + 1, 0x7fffffffu) : 0u;
+      }
+      if (!std::isfinite(vx[k] + vy[k] + om[k])) bad = std::min(bad, k);
     }
-    cfx[k] = fx;
-    cfy[k] = fy;
-    if (!All && asleep[k]) {
-      // A sleeper next to awake grains stays asleep while static friction holds it and its
-      // torque could not turn it past the still speed within the sleep delay; else it
-      // wakes and takes this step as an awake grain (its v = omega = 0 are exact).
-      const double limit = basal.static_force * mass[k];
-      const bool holds = basal_on && fx * fx + fy * fy <= limit * limit;
-      const bool turns = std::fabs(tq) * ii[k] * rad[k] * delay > still_speed;
-      if (holds && !turns) continue;
-      asleep[k] = 0;
-      still_steps[k] = 0;
-      ++woke;
-    }
-    torque[k] = tq;
-    bool held = false;
-    if (basal_work) {
-      const BasalOutcome o = apply_basal(basal, mass[k], vx[k], vy[k], fx, fy);
-      fx = o.fx;
-      fy = o.fy;
-      held = basal_on && o.held;
-    }
-    gfx[k] = fx;
-    gfy[k] = fy;
-    held_flag[k] = held;
-    if (held) {
-      vx[k] = 0.0;
-      vy[k] = 0.0;
-    } else {
-      vx[k] += h * fx * im[k];
-      vy[k] += h * fy * im[k];
-    }
-    om[k] += h * tq * ii[k];
-    if (sleep_on) {
-      // Still: held, and neither turning nor pushed to turn faster than the still speed; or
-      // held with no contact load at all (a free spinner: only its angle changes, exactly).
-      const bool unloaded = fx == 0.0 && fy == 0.0 && tq == 0.0 && cfx[k] == 0.0 && cfy[k] == 0.0;
-      const bool still = held && (unloaded || (std::fabs(om[k]) * rad[k] <= still_speed &&
-                                               std::fabs(tq) * ii[k] * rad[k] * delay <= still_speed));
-      still_steps[k] = still ? std::min<std::uint32_t>(still_steps[k] + 1, 0x7fffffffu) : 0u;
-    }
-    if (!std::isfinite(vx[k] + vy[k] + om[k])) bad = std::min(bad, k);
+    split.record(tid, omp_get_wtime() - start);
   }
+  split.finish();
   if (woke > 0) {
     wakes_ += woke;
     // add_awake appends to active_: index it afresh (no pointer into it survives).

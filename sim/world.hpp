@@ -3,6 +3,8 @@
 // update. Threads (OpenMP) never change results: forces are written per contact, then
 // gathered per grain in a fixed order.
 #pragma once
+#include <omp.h>
+
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -14,6 +16,7 @@
 #include "sim/grain_store.hpp"
 #include "sim/neighbour_list.hpp"
 #include "sim/scene.hpp"
+#include "sim/work_split.hpp"
 
 namespace chainscope::sim {
 
@@ -84,6 +87,7 @@ class World {
   // either way; tests lower it to run the parallel paths on small scenes.
   static void set_parallel_min(std::int64_t items) { parallel_min_ = items; }
   static std::int64_t parallel_min() { return parallel_min_; }
+
   // Wakes a sleeping grain (before its state is changed from outside, e.g. by a test).
   void wake(std::size_t grain);
 
@@ -122,6 +126,8 @@ class World {
   void count_contacts();
   void update_contact_counts(std::size_t first_event);
   bool all_awake() const { return awake_.size() == grains_.size(); }
+  // Threads for a loop of n items: one below parallel_min().
+  static int thread_count(std::int64_t n) { return n >= parallel_min_ ? omp_get_max_threads() : 1; }
 
   double dt_;
   std::int64_t step_ = 0;
@@ -161,6 +167,9 @@ class World {
   std::vector<ContactEvent> events_;
   std::vector<std::vector<ContactEvent>> thread_events_;
   std::vector<BlowUp> thread_blow_;
+  // The split of the three parallel loops among threads, each following the threads' speed.
+  enum { kKickSplit, kPairSplit, kFinishSplit };
+  WorkSplit split_[3];
   BlowUp blow_up_;
 };
 

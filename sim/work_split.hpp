@@ -1,0 +1,65 @@
+// How a parallel loop over n items is cut into one contiguous range per thread. The
+// ranges follow the speed each thread showed on the previous calls (items per second),
+// because the cores of a shared machine are rarely equally fast (measured here: one core
+// of two ran the same step 1.5x slower than the other for hours). Contiguous ranges keep
+// each core's data in its own cache from step to step, which a dynamic schedule loses.
+//
+// No result may depend on the split: the loops that use it either treat every item on its
+// own, or gather per-thread output in thread order, which is the serial order for any cut.
+#pragma once
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+namespace chainscope::sim {
+
+class WorkSplit {
+ public:
+  // Prepares the shares of `threads` threads (equal shares when the count changes).
+  void start(int threads) {
+    if (static_cast<int>(share_.size()) != threads) {
+      share_.assign(static_cast<std::size_t>(threads), 1.0 / threads);
+      seconds_.assign(static_cast<std::size_t>(threads), 0.0);
+      speed_.assign(static_cast<std::size_t>(threads), 0.0);
+    }
+  }
+  // Range [begin, end) of thread `t` over n items.
+  void range(int t, std::int64_t n, std::int64_t& begin, std::int64_t& end) const {
+    double before = 0.0;
+    for (int s = 0; s < t; ++s) before += share_[static_cast<std::size_t>(s)];
+    const double upto = before + share_[static_cast<std::size_t>(t)];
+    begin = std::clamp<std::int64_t>(static_cast<std::int64_t>(before * static_cast<double>(n) + 0.5), 0, n);
+    end = t + 1 == static_cast<int>(share_.size())
+              ? n
+              : std::clamp<std::int64_t>(static_cast<std::int64_t>(upto * static_cast<double>(n) + 0.5), begin, n);
+  }
+  // Thread t took this long for its range (called by each thread in the region).
+  void record(int t, double seconds) { seconds_[static_cast<std::size_t>(t)] = seconds; }
+  // After the region: move the shares a step towards equal times. Shares never fall below
+  // a tenth of an equal share, so a thread that was stalled once gets work again.
+  void finish() {
+    const std::size_t nt = share_.size();
+    if (nt < 2) return;
+    double total = 0.0;
+    for (std::size_t t = 0; t < nt; ++t) {
+      if (!(seconds_[t] > 0.0)) return;  // a thread without a timing: keep the split
+      speed_[t] = share_[t] / seconds_[t];
+      total += speed_[t];
+    }
+    const double floor = 0.1 / static_cast<double>(nt);
+    double sum = 0.0;
+    for (std::size_t t = 0; t < nt; ++t) {
+      const double target = speed_[t] / total;
+      share_[t] = std::max(floor, (1.0 - kRate) * share_[t] + kRate * target);
+      sum += share_[t];
+    }
+    for (double& s : share_) s /= sum;
+  }
+  double share(int t) const { return share_[static_cast<std::size_t>(t)]; }
+
+ private:
+  static constexpr double kRate = 0.05;  // the split follows a change of speed within ~20 calls
+  std::vector<double> share_, seconds_, speed_;
+};
+
+}  // namespace chainscope::sim
