@@ -1,4 +1,4 @@
-// chainscope bench [--quick] [-o bench/results/<machine>.csv] [--work-dir DIR] [--keep]
+// chainscope bench [--quick] [--seeds N] [-o bench/results/<machine>.csv] [--work-dir DIR] [--keep]
 #include <fmt/core.h>
 #include <unistd.h>
 
@@ -22,6 +22,7 @@ struct BenchOptions {
   std::string machine;
   std::string work_dir;
   bool keep = false;
+  int seeds = 0;  // > 0: the ensemble plan
 };
 
 std::string host_name() {
@@ -56,14 +57,17 @@ void print_row(const BenchResult& r, const BenchResult& ref) {
   std::fflush(stdout);
 }
 
-void write_csv(const std::filesystem::path& path, const std::string& machine, const std::vector<BenchResult>& rs) {
+// `group`: rows are read against the first row of their group of this many (0: one group).
+void write_csv(const std::filesystem::path& path, const std::string& machine, const std::vector<BenchResult>& rs,
+               std::size_t group) {
   CsvWriter w(path, {"machine", "variant", "threads", "overrides", "dt", "grains", "steps", "wall_seconds",
                      "ns_per_grain_step", "awake_fraction", "rebuilds", "drag_mean", "drag_stderr", "drag_error",
                      "drag_error_rel", "drag_error_sigmas", "z_mean", "z_stderr", "z_error", "z_error_sigmas", "rho_mean",
                      "rho_stderr", "rho_error", "rho_error_sigmas", "length_over_dg", "length_stderr", "length_error",
-                     "length_error_sigmas", "breaks", "breaks_error", "breaks_error_sigmas"});
-  const BenchResult& ref = rs.front();
-  for (const auto& r : rs) {
+                     "length_error_sigmas", "breaks", "breaks_error", "breaks_error_sigmas", "seed"});
+  for (std::size_t k = 0; k < rs.size(); ++k) {
+    const BenchResult& r = rs[k];
+    const BenchResult& ref = group > 0 ? rs[k / group * group] : rs.front();
     std::string sets;
     for (const auto& s : r.variant.overrides) sets += (sets.empty() ? "" : " ") + s;
     const Error ef = error_of(r.drag, ref.drag), ez = error_of(r.z, ref.z), er = error_of(r.rho, ref.rho),
@@ -71,7 +75,7 @@ void write_csv(const std::filesystem::path& path, const std::string& machine, co
     w.row(machine, r.variant.name, r.variant.threads, sets, r.dt, r.grains, r.steps, r.wall_seconds,
           r.ns_per_grain_step, r.awake_fraction, r.rebuilds, r.drag.value, r.drag.stderr_, ef.abs, ef.abs / ref.drag.value,
           ef.sigmas, r.z.value, r.z.stderr_, ez.abs, ez.sigmas, r.rho.value, r.rho.stderr_, er.abs, er.sigmas,
-          r.length.value, r.length.stderr_, el.abs, el.sigmas, r.breaks.value, eb.abs, eb.sigmas);
+          r.length.value, r.length.stderr_, el.abs, el.sigmas, r.breaks.value, eb.abs, eb.sigmas, r.variant.seed);
   }
 }
 
@@ -104,10 +108,48 @@ void draw(const std::filesystem::path& path, const std::vector<BenchResult>& rs)
   plot::save(fig, path);
 }
 
+// The ensemble summary: paired differences (skips - reference over seeds) against the
+// issue's bars: <F_D> within 2 % or one standard error of the reference mean, whichever is
+// larger; <Z> and <rho> within 0.01.
+void summarise_ensemble(const std::filesystem::path& path, const std::string& machine, const std::vector<BenchResult>& rs) {
+  struct Observable {
+    const char* name;
+    Measured BenchResult::*field;
+  };
+  const Observable observables[] = {{"drag", &BenchResult::drag},   {"z", &BenchResult::z},
+                                    {"rho", &BenchResult::rho},     {"length_over_dg", &BenchResult::length},
+                                    {"breaks", &BenchResult::breaks}};
+  CsvWriter w(path, {"machine", "observable", "pairs", "reference_mean", "reference_stderr", "skips_mean", "skips_stderr",
+                     "difference", "difference_stderr", "bar", "within_bar"});
+  fmt::print("\nensemble of {} seeds, paired (all skips - reference, same packing):\n", rs.size() / 2);
+  fmt::print("{:<15} {:>11} {:>9} {:>11} {:>9} {:>11} {:>9} {:>9} {:>6}\n", "observable", "reference", "se", "all skips", "se",
+             "difference", "se", "bar", "within");
+  for (const Observable& o : observables) {
+    std::vector<double> ref, var;
+    for (std::size_t k = 0; k + 1 < rs.size(); k += 2) {
+      ref.push_back((rs[k].*o.field).value);
+      var.push_back((rs[k + 1].*o.field).value);
+    }
+    const PairedComparison c = compare_paired(ref, var);
+    const std::string name = o.name;
+    double bar = std::nan("");
+    if (name == "drag") bar = std::max(0.02 * std::fabs(c.reference.value), c.reference.stderr_);
+    if (name == "z" || name == "rho") bar = 0.01;
+    const bool judged = std::isfinite(bar);
+    const bool within = judged && std::fabs(c.difference.value) < bar;
+    fmt::print("{:<15} {:>11.5g} {:>9.3g} {:>11.5g} {:>9.3g} {:>+11.4g} {:>9.3g} {:>9.3g} {:>6}\n", name, c.reference.value,
+               c.reference.stderr_, c.variant.value, c.variant.stderr_, c.difference.value, c.difference.stderr_, bar,
+               judged ? (within ? "yes" : "NO") : "-");
+    w.row(machine, name, c.pairs, c.reference.value, c.reference.stderr_, c.variant.value, c.variant.stderr_,
+          c.difference.value, c.difference.stderr_, bar, judged ? (within ? "yes" : "no") : "");
+  }
+}
+
 void run(const BenchOptions& o) {
   const std::string machine = o.machine.empty() ? host_name() : o.machine;
   const std::filesystem::path out =
-      o.output.empty() ? std::filesystem::path("bench") / "results" / (machine + (o.quick ? "-quick" : "") + ".csv")
+      o.output.empty() ? std::filesystem::path("bench") / "results" /
+                             (machine + (o.quick ? "-quick" : "") + (o.seeds > 0 ? "-ensemble" : "") + ".csv")
                        : std::filesystem::path(o.output);
   if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
   const std::filesystem::path work =
@@ -115,22 +157,31 @@ void run(const BenchOptions& o) {
                          : std::filesystem::path(o.work_dir);
   if (std::filesystem::exists(work) && !std::filesystem::is_empty(work))
     throw sim::InputError(fmt::format("--work-dir {}: exists and is not empty", work.string()));
-  const BenchPlan plan = bench_plan(o.quick);
+  const BenchPlan plan = o.seeds > 0 ? bench_ensemble_plan(o.quick, o.seeds) : bench_plan(o.quick);
   fmt::print("chainscope bench{}: {} runs of the bench scene (base physics; work in {})\n", o.quick ? " --quick" : "",
              plan.variants.size(), work.string());
   print_header();
   std::vector<BenchResult> done;
   const auto results = run_bench(plan, work, [&](const BenchResult& r) {
     done.push_back(r);
-    print_row(r, done.front());
+    // In the ensemble each seed's rows are read against that seed's reference.
+    print_row(r, o.seeds > 0 ? done[(done.size() - 1) / 2 * 2] : done.front());
   });
-  write_csv(out, machine, results);
-  std::filesystem::path png = out;
-  png.replace_extension(".png");
-  draw(png, results);
   fmt::print("grains {}, steps {} (reference); errors against the reference, '/se' in its standard errors\n",
              results.front().grains, results.front().steps);
-  fmt::print("results: {}\nfigure: {}\n", out.string(), png.string());
+  if (o.seeds > 0) {
+    write_csv(out, machine, results, 2);
+    std::filesystem::path summary = out;
+    summary.replace_filename(out.stem().string() + "-summary.csv");
+    summarise_ensemble(summary, machine, results);
+    fmt::print("runs: {}\nsummary: {}\n", out.string(), summary.string());
+  } else {
+    write_csv(out, machine, results, 0);
+    std::filesystem::path png = out;
+    png.replace_extension(".png");
+    draw(png, results);
+    fmt::print("results: {}\nfigure: {}\n", out.string(), png.string());
+  }
   if (!o.keep) std::filesystem::remove_all(work);
 }
 
@@ -145,6 +196,10 @@ void add_bench_command(CLI::App& app) {
   cmd->add_option("--machine", opts->machine, "Machine name for the file and the rows (default: the host name)");
   cmd->add_option("--work-dir", opts->work_dir, "Folder for the runs' files (default: a new temporary folder)");
   cmd->add_flag("--keep", opts->keep, "Keep the run files and reports of every variant");
+  cmd->add_option("--seeds", opts->seeds,
+                  "Ensemble: the reference and the default skips from each of N packings (grains.seed 1..N), paired; "
+                  "reports the mean differences and their standard errors against the accuracy bars")
+      ->check(CLI::Range(2, 1000));
   cmd->callback([opts] { run(*opts); });
 }
 

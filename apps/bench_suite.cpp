@@ -107,24 +107,69 @@ BenchPlan bench_plan(bool quick) {
   return plan;
 }
 
+BenchPlan bench_ensemble_plan(bool quick, int seeds) {
+  if (seeds < 2) throw sim::InputError(fmt::format("--seeds {}: an ensemble needs at least 2 seeds", seeds));
+  BenchPlan plan;
+  plan.scene_toml = quick ? kQuickScene : kBenchScene;
+  for (int s = 1; s <= seeds; ++s) {
+    const auto seed = static_cast<std::uint64_t>(s);
+    plan.variants.push_back({fmt::format("reference, seed {}", s), kAllOff, 1, 0.0, seed});
+    plan.variants.push_back({fmt::format("all skips, seed {}", s), {}, 1, 0.0, seed});
+  }
+  return plan;
+}
+
+namespace {
+
+Measured mean_and_stderr(const std::vector<double>& v) {
+  const auto n = static_cast<double>(v.size());
+  double mean = 0.0;
+  for (const double x : v) mean += x;
+  mean /= n;
+  double var = 0.0;
+  for (const double x : v) var += (x - mean) * (x - mean);
+  // Sample variance (n - 1): the spread of independent samples.
+  return {mean, v.size() > 1 ? std::sqrt(var / (n - 1.0) / n) : std::nan("")};
+}
+
+}  // namespace
+
+PairedComparison compare_paired(const std::vector<double>& reference, const std::vector<double>& variant) {
+  if (reference.size() != variant.size() || reference.empty())
+    throw sim::InputError(fmt::format("paired comparison: {} reference and {} variant samples (need equal, > 0)",
+                                      reference.size(), variant.size()));
+  std::vector<double> d(reference.size());
+  for (std::size_t k = 0; k < d.size(); ++k) d[k] = variant[k] - reference[k];
+  return {reference.size(), mean_and_stderr(reference), mean_and_stderr(variant), mean_and_stderr(d)};
+}
+
 std::vector<BenchResult> run_bench(const BenchPlan& plan, const std::filesystem::path& work_dir,
                                    const std::function<void(const BenchResult&)>& on_result) {
   std::filesystem::create_directories(work_dir);
-  // One relaxed packing for every run: pack and relax once with the reference settings,
-  // then start every variant from the same grain file (positions at rest).
-  const std::filesystem::path grains_csv = work_dir / "bench_grains.csv";
-  {
-    const sim::Scene scene = sim::load_scene_string(plan.scene_toml, "bench scene", {}, {});
+  // One relaxed packing per seed: pack and relax once with the reference settings, then
+  // start every variant of that seed from the same grain file (positions at rest).
+  std::map<std::uint64_t, std::filesystem::path> packings;
+  const auto packing = [&](std::uint64_t seed) {
+    const auto found = packings.find(seed);
+    if (found != packings.end()) return found->second;
+    const std::filesystem::path csv =
+        work_dir / (seed == 0 ? std::string("bench_grains.csv") : fmt::format("bench_grains_seed{}.csv", seed));
+    std::vector<std::string> sets;
+    if (seed != 0) sets.push_back(fmt::format("grains.seed={}", seed));
+    const sim::Scene scene = sim::load_scene_string(plan.scene_toml, "bench scene", {}, sets);
     sim::Simulation s(scene, sim::scene_to_toml(scene), 1);
     s.prepare();
     const auto& g = s.world().grains();
     std::vector<sim::GrainInit> out;
     for (std::size_t k = 0; k < g.size(); ++k) out.push_back({g.x[k], g.y[k], g.radius[k], 0.0, 0.0, 0.0});
-    sim::write_grain_file(grains_csv, out);
-  }
+    sim::write_grain_file(csv, out);
+    packings[seed] = csv;
+    return csv;
+  };
   std::vector<BenchResult> results;
   for (std::size_t i = 0; i < plan.variants.size(); ++i) {
     const BenchVariant& v = plan.variants[i];
+    const std::filesystem::path grains_csv = packing(v.seed);
     std::filesystem::path grains = grains_csv;
     if (v.perturbation != 0.0) {
       auto g = sim::read_grain_file(grains_csv);

@@ -6,6 +6,7 @@
 // the errors of <F_D>, <Z>, <rho> (ROI, all contacts), <L>/d_g and the chain breaks
 // against the reference, also in units of the reference's standard error.
 #pragma once
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <string>
@@ -27,6 +28,9 @@ struct BenchVariant {
   // only at round-off level shows how far chaos alone carries the averages (the floor
   // against which every other error must be read).
   double perturbation = 0.0;
+  // grains.seed of the packing the run starts from (0: the bench scene's own). Runs with
+  // the same seed start from the same relaxed packing.
+  std::uint64_t seed = 0;
 };
 
 struct BenchResult {
@@ -49,6 +53,19 @@ struct BenchPlan {
 
 // The full plan (about 12 minutes here) or the quick one (about 3 minutes).
 BenchPlan bench_plan(bool quick);
+// The ensemble plan: the reference and the default skips, each from `seeds` packings
+// (grains.seed = 1 ... seeds), in pairs: reference and skips of one seed start from the
+// same packing. A single run of this chaotic scene cannot resolve a 2 % change of <F_D>
+// (one grain moved by 0.1 nm changes it by more); an ensemble of paired runs can.
+BenchPlan bench_ensemble_plan(bool quick, int seeds);
+
+// Mean of paired samples and of their differences, each with its standard error (the
+// spread over the pairs / sqrt(pairs)).
+struct PairedComparison {
+  std::size_t pairs = 0;
+  Measured reference, variant, difference;
+};
+PairedComparison compare_paired(const std::vector<double>& reference, const std::vector<double>& variant);
 
 // Runs every variant in `work_dir` (created; run files and reports go there). `on_result`
 // is called after each run.
