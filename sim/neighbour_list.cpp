@@ -15,8 +15,8 @@ std::size_t bytes(const std::vector<T>& v) { return v.capacity() * sizeof(T); }
 bool NeighbourList::needs_rebuild(const GrainStore& grains, const IntruderState& intruder,
                                   double max_grain_disp2) const {
   if (builds_ == 0) return true;
+  if (moved_too_far(max_grain_disp2)) return true;
   const double half2 = 0.25 * skin_ * skin_;
-  if (max_grain_disp2 > half2) return true;
   if (intruder.present) {
     const double dx = intruder.x - intruder_ref_x_, dy = intruder.y - intruder_ref_y_;
     if (dx * dx + dy * dy > half2) return true;

@@ -61,6 +61,8 @@ class NeighbourList {
   void build(GrainStore& grains, const WallBox& walls, const IntruderState& intruder);
   // True once some grain or the intruder has moved more than half the skin since the build.
   bool needs_rebuild(const GrainStore& grains, const IntruderState& intruder, double max_grain_disp2) const;
+  // True when a grain displacement^2 (m^2) since the build exceeds (skin / 2)^2.
+  bool moved_too_far(double max_grain_disp2) const { return max_grain_disp2 > 0.25 * skin_ * skin_; }
 
   GrainPairs& pairs() { return pairs_; }
   const GrainPairs& pairs() const { return pairs_; }

@@ -132,13 +132,11 @@ void World::initialize(bool record) {
 }
 
 template <bool All>
-double World::kick_drift() {
+double World::kick_range(std::int64_t begin, std::int64_t end) {
   GrainStore& g = grains_;
-  const std::int64_t n = All ? static_cast<std::int64_t>(g.size()) : static_cast<std::int64_t>(awake_.size());
   const std::uint32_t* __restrict list = awake_.data();
   const double h = 0.5 * dt_;
   const double dt = dt_;
-  double max_disp2 = 0.0;
   // First half kick and drift. A held grain has v = 0 and F = 0, so its position is
   // unchanged to the last bit without a special case.
   double* __restrict x = g.x.data();
@@ -154,36 +152,43 @@ double World::kick_drift() {
   const double* __restrict ii = g.inv_inertia.data();
   const double* __restrict xr = g.x_ref.data();
   const double* __restrict yr = g.y_ref.data();
+  double max_disp2 = 0.0;
+#pragma omp simd reduction(max : max_disp2)
+  for (std::int64_t q = begin; q < end; ++q) {
+    const std::int64_t k = All ? q : list[q];
+    vx[k] += h * fx[k] * im[k];
+    vy[k] += h * fy[k] * im[k];
+    om[k] += h * tq[k] * ii[k];
+    x[k] += dt * vx[k];
+    y[k] += dt * vy[k];
+    ang[k] += dt * om[k];
+    const double dx = x[k] - xr[k], dy = y[k] - yr[k];
+    max_disp2 = std::max(max_disp2, dx * dx + dy * dy);
+  }
+  return max_disp2;
+}
+
+template <bool All>
+double World::kick_drift() {
+  const std::int64_t n = All ? static_cast<std::int64_t>(grains_.size()) : static_cast<std::int64_t>(awake_.size());
   const int threads = thread_count(n);
-  WorkSplit& split = split_[kKickSplit];
+  WorkSplit& split = split_[kGrainSplit];
   split.start(threads);
+  double max_disp2 = 0.0;
 #pragma omp parallel num_threads(threads) reduction(max : max_disp2)
   {
     const int tid = omp_get_thread_num();
     const double start = omp_get_wtime();
     std::int64_t begin, end;
     split.range(tid, n, begin, end);
-    double local = 0.0;
-#pragma omp simd reduction(max : local)
-    for (std::int64_t q = begin; q < end; ++q) {
-      const std::int64_t k = All ? q : list[q];
-      vx[k] += h * fx[k] * im[k];
-      vy[k] += h * fy[k] * im[k];
-      om[k] += h * tq[k] * ii[k];
-      x[k] += dt * vx[k];
-      y[k] += dt * vy[k];
-      ang[k] += dt * om[k];
-      const double dx = x[k] - xr[k], dy = y[k] - yr[k];
-      local = std::max(local, dx * dx + dy * dy);
-    }
-    max_disp2 = std::max(max_disp2, local);
+    max_disp2 = std::max(max_disp2, kick_range<All>(begin, end));
     split.record(tid, omp_get_wtime() - start);
   }
   split.finish();
   // Sleeping free spinners turn on: the same update as an awake held grain with no torque.
   if (!All)
     for (const std::uint32_t k : spinners_)
-      if (g.asleep[k]) ang[k] += dt * om[k];
+      if (grains_.asleep[k]) grains_.angle[k] += dt_ * grains_.omega[k];
   return max_disp2;
 }
 
@@ -192,18 +197,85 @@ void World::step(bool record) {
   const bool check_sleep = speed_.sleep && (step_ + 1) % sleep_check_every_ == 0;
   // A sleep decision freezes pairs with the forces of this step: record them.
   record = record || check_sleep;
-  const double max_disp2 = all_awake() ? kick_drift<true>() : kick_drift<false>();
-  awake_grain_steps_ += static_cast<std::int64_t>(awake_.size());
-  ++step_;
-  update_intruder();
-  if (!speed_.skin_rebuild || neighbours_.needs_rebuild(grains_, intruder_, max_disp2)) {
-    neighbours_.build(grains_, walls_, intruder_);
-    count_contacts();
-    build_active_lists();
+  if (all_awake() && thread_count(static_cast<std::int64_t>(grains_.size())) > 1) {
+    step_in_one_region(record);
+  } else {
+    const double max_disp2 = all_awake() ? kick_drift<true>() : kick_drift<false>();
+    awake_grain_steps_ += static_cast<std::int64_t>(awake_.size());
+    ++step_;
+    update_intruder();
+    if (!speed_.skin_rebuild || neighbours_.needs_rebuild(grains_, intruder_, max_disp2)) {
+      neighbours_.build(grains_, walls_, intruder_);
+      count_contacts();
+      build_active_lists();
+    }
+    compute_forces(record);
+    finish(0.5 * dt_);
   }
-  compute_forces(record);
-  finish(0.5 * dt_);
   if (check_sleep) fall_asleep();
+}
+
+void World::step_in_one_region(bool record) {
+  const auto n = static_cast<std::int64_t>(grains_.size());
+  const int threads = thread_count(n);
+  reserve_thread_slots(threads);
+  boundary_events_.clear();
+  boundary_blow_.detected = false;
+  WorkSplit& grain_split = split_[kGrainSplit];
+  WorkSplit& pair_split = split_[kPairSplit];
+  grain_split.start(threads);
+  pair_split.start(threads);
+  const double h = 0.5 * dt_;
+  // Set by thread 0 before the first barrier, read by all after it (the build changes
+  // what needs_rebuild reads, so no thread may ask it once a build may have started).
+  bool rebuild_anyway = false;
+#pragma omp parallel num_threads(threads)
+  {
+    const int tid = omp_get_thread_num();
+    const auto t = static_cast<std::size_t>(tid);
+    double start = omp_get_wtime();
+    std::int64_t begin, end;
+    grain_split.range(tid, n, begin, end);
+    thread_max_[t] = kick_range<true>(begin, end);
+    const double kick_seconds = omp_get_wtime() - start;
+    if (tid == 0) {
+      awake_grain_steps_ += n;
+      ++step_;
+      update_intruder();
+      // The first build, the intruder's motion, or rebuilds every step.
+      rebuild_anyway = !speed_.skin_rebuild || neighbours_.needs_rebuild(grains_, intruder_, 0.0);
+    }
+#pragma omp barrier
+    double max_disp2 = 0.0;
+    for (int s = 0; s < threads; ++s) max_disp2 = std::max(max_disp2, thread_max_[static_cast<std::size_t>(s)]);
+    if (rebuild_anyway || neighbours_.moved_too_far(max_disp2)) {
+#pragma omp single
+      {
+        neighbours_.build(grains_, walls_, intruder_);
+        count_contacts();
+        build_active_lists();
+      }
+    }
+    // Pairs; thread 0 does the boundary pairs first (its pair share follows).
+    start = omp_get_wtime();
+    if (tid == 0) boundary_forces(record, boundary_events_, boundary_blow_);
+    std::int64_t pb, pe;
+    pair_split.range(tid, pair_count<true>(), pb, pe);
+    pair_range<true>(pb, pe, record, thread_events_[t], thread_blow_[t]);
+    pair_split.record(tid, omp_get_wtime() - start);
+#pragma omp barrier
+    start = omp_get_wtime();
+    std::int64_t woke = 0;  // nobody sleeps here
+    thread_bad_[t] = finish_range<true>(begin, end, h, woke);
+    grain_split.record(tid, kick_seconds + omp_get_wtime() - start);
+  }
+  grain_split.finish();
+  pair_split.finish();
+  gather_pair_output(threads);
+  gather_boundary_output();
+  std::int64_t bad = std::numeric_limits<std::int64_t>::max();
+  for (int s = 0; s < threads; ++s) bad = std::min(bad, thread_bad_[static_cast<std::size_t>(s)]);
+  after_finish(bad, 0);
 }
 
 void World::compute_forces(bool record) {
@@ -213,8 +285,10 @@ void World::compute_forces(bool record) {
   else
     pair_forces<false>(record);
   const std::size_t boundary_event = events_.size();
-  boundary_forces(record);
-  update_contact_counts(first_event);
+  boundary_events_.clear();
+  boundary_blow_.detected = false;
+  boundary_forces(record, boundary_events_, boundary_blow_);
+  gather_boundary_output();
   if (!all_awake()) {
     if (lists_unsorted_) sort_events(first_event, boundary_event);
     wake_from_events(first_event);
@@ -234,16 +308,6 @@ void World::count_contacts() {
     if (bp.touching[k]) ++contacts_[bp.grain[k]];
 }
 
-void World::update_contact_counts(std::size_t first_event) {
-  const auto n = static_cast<std::int64_t>(grains_.size());
-  for (std::size_t e = first_event; e < events_.size(); ++e) {
-    const ContactEvent& ev = events_[e];
-    const int change = ev.kind == ContactEventKind::kMade ? 1 : -1;
-    contacts_[ev.body_a] = static_cast<std::uint16_t>(contacts_[ev.body_a] + change);
-    if (ev.body_b >= 0 && ev.body_b < n) contacts_[ev.body_b] = static_cast<std::uint16_t>(contacts_[ev.body_b] + change);
-  }
-}
-
 void World::sort_events(std::size_t first, std::size_t boundary_first) {
   const auto by_pair = [](const ContactEvent& a, const ContactEvent& b) {
     return a.body_a != b.body_a ? a.body_a < b.body_a : a.body_b < b.body_b;
@@ -254,10 +318,9 @@ void World::sort_events(std::size_t first, std::size_t boundary_first) {
 }
 
 template <bool All>
-void World::pair_forces(bool record) {
+void World::pair_range(std::int64_t begin, std::int64_t end, bool record, std::vector<ContactEvent>& ev, BlowUp& blow) {
   GrainStore& g = grains_;
   GrainPairs& p = neighbours_.pairs();
-  const std::int64_t m = All ? static_cast<std::int64_t>(p.size()) : static_cast<std::int64_t>(active_pairs_.size());
   const std::uint32_t* __restrict list = active_pairs_.data();
   const PairLaw law = grain_grain_;
   const double dt = dt_;
@@ -267,19 +330,85 @@ void World::pair_forces(bool record) {
   const bool update_history = update_history_;
   // Setup evaluation (initialize): forces from the history as it is, not advanced.
   const double history_dt = update_history ? dt : 0.0;
-  // Fixed chunks of pairs, handed out to threads as they come free (the two cores of a
-  // shared machine are rarely equally fast); each chunk keeps its own events and blow-up,
-  // and concatenating them in chunk order gives the serial order for any thread count.
-  const int threads = thread_count(m);
-  if (thread_events_.size() < static_cast<std::size_t>(threads)) {
-    thread_events_.resize(static_cast<std::size_t>(threads));
-    thread_blow_.resize(static_cast<std::size_t>(threads));
+  const double* __restrict x = g.x.data();
+  const double* __restrict y = g.y.data();
+  const double* __restrict vx = g.vx.data();
+  const double* __restrict vy = g.vy.data();
+  const double* __restrict om = g.omega.data();
+  const double* __restrict rad = g.radius.data();
+  const std::uint32_t* __restrict pi = p.i.data();
+  const std::uint32_t* __restrict pj = p.j.data();
+  const double* __restrict rstar = p.r_star.data();
+  const double* __restrict mstar = p.m_star.data();
+  std::uint8_t* __restrict touching = p.touching.data();
+  ShearHistory* __restrict history = p.history.data();
+  double* __restrict pfx = p.fx.data();
+  double* __restrict pfy = p.fy.data();
+  double* __restrict pti = p.torque_i.data();
+  double* __restrict ptj = p.torque_j.data();
+  for (std::int64_t q = begin; q < end; ++q) {
+    const std::int64_t k = All ? q : list[q];
+    const std::uint32_t a = pi[k], b = pj[k];
+    const double dx = x[b] - x[a], dy = y[b] - y[a];
+    const double d2 = dx * dx + dy * dy;
+    const double rs = rad[a] + rad[b];
+    if (d2 >= rs * rs) {
+      if (touching[k]) {
+        ev.push_back({now, step_now, ContactEventKind::kBroken, a, static_cast<std::int32_t>(b)});
+        count_contact(a, -1);
+        count_contact(b, -1);
+        touching[k] = 0;
+        history[k] = {};
+        pfx[k] = pfy[k] = pti[k] = ptj[k] = 0.0;
+      }
+      if (record) p.normal_force[k] = p.tangential_force[k] = 0.0f;
+      continue;
+    }
+    if (!touching[k]) {
+      ev.push_back({now, step_now, ContactEventKind::kMade, a, static_cast<std::int32_t>(b)});
+      count_contact(a, 1);
+      count_contact(b, 1);
+      touching[k] = 1;
+    }
+    const double d = std::sqrt(d2);
+    const double inv_d = 1.0 / d;
+    const double nx = dx * inv_d, ny = dy * inv_d;
+    const double overlap = rs - d;
+    const double dvx = vx[a] - vx[b], dvy = vy[a] - vy[b];
+    const double ca = rad[a] - 0.5 * overlap, cb = rad[b] - 0.5 * overlap;
+    ContactKinematics kin;
+    kin.overlap = overlap;
+    kin.nx = nx;
+    kin.ny = ny;
+    kin.approach_rate = dvx * nx + dvy * ny;
+    kin.slip_rate = -dvx * ny + dvy * nx + om[a] * ca + om[b] * cb;
+    kin.r_star = rstar[k];
+    kin.m_star = mstar[k];
+    ShearHistory hist = history[k];
+    const ContactForce f = evaluate_contact(law, kin, hist, history_dt);
+    if (update_history) history[k] = hist;
+    pfx[k] = -f.normal * nx - f.tangential * ny;
+    pfy[k] = -f.normal * ny + f.tangential * nx;
+    pti[k] = ca * f.tangential;
+    ptj[k] = cb * f.tangential;
+    if (record) {
+      p.normal_force[k] = static_cast<float>(std::max(0.0, f.normal));
+      p.tangential_force[k] = static_cast<float>(-f.tangential);
+    }
+    if (overlap > max_overlap * std::min(rad[a], rad[b]))
+      note_blow_up(blow, fmt::format("overlap of grains {} and {} is {:.3g} of the smaller radius (limit run.max_overlap = {})",
+                                     a, b, overlap / std::min(rad[a], rad[b]), max_overlap),
+                   a, b);
   }
+}
+
+template <bool All>
+void World::pair_forces(bool record) {
+  const std::int64_t m = pair_count<All>();
+  const int threads = thread_count(m);
+  reserve_thread_slots(threads);
   WorkSplit& split = split_[kPairSplit];
   split.start(threads);
-  auto& thread_events = thread_events_;
-  auto& thread_blow = thread_blow_;
-
 #pragma omp parallel num_threads(threads)
   {
     const int tid = omp_get_thread_num();
@@ -288,79 +417,33 @@ void World::pair_forces(bool record) {
     // the serial order for any thread count and any split.
     std::int64_t begin, end;
     split.range(tid, m, begin, end);
-    auto& ev = thread_events[static_cast<std::size_t>(tid)];
-    ev.clear();
-    BlowUp& blow = thread_blow[static_cast<std::size_t>(tid)];
-    blow.detected = false;
-    const double* __restrict x = g.x.data();
-    const double* __restrict y = g.y.data();
-    const double* __restrict vx = g.vx.data();
-    const double* __restrict vy = g.vy.data();
-    const double* __restrict om = g.omega.data();
-    const double* __restrict rad = g.radius.data();
-    const std::uint32_t* __restrict pi = p.i.data();
-    const std::uint32_t* __restrict pj = p.j.data();
-    const double* __restrict rstar = p.r_star.data();
-    const double* __restrict mstar = p.m_star.data();
-    std::uint8_t* __restrict touching = p.touching.data();
-    ShearHistory* __restrict history = p.history.data();
-    double* __restrict pfx = p.fx.data();
-    double* __restrict pfy = p.fy.data();
-    double* __restrict pti = p.torque_i.data();
-    double* __restrict ptj = p.torque_j.data();
-    for (std::int64_t q = begin; q < end; ++q) {
-      const std::int64_t k = All ? q : list[q];
-      const std::uint32_t a = pi[k], b = pj[k];
-      const double dx = x[b] - x[a], dy = y[b] - y[a];
-      const double d2 = dx * dx + dy * dy;
-      const double rs = rad[a] + rad[b];
-      if (d2 >= rs * rs) {
-        if (touching[k]) {
-          ev.push_back({now, step_now, ContactEventKind::kBroken, a, static_cast<std::int32_t>(b)});
-          touching[k] = 0;
-          history[k] = {};
-          pfx[k] = pfy[k] = pti[k] = ptj[k] = 0.0;
-        }
-        if (record) p.normal_force[k] = p.tangential_force[k] = 0.0f;
-        continue;
-      }
-      if (!touching[k]) {
-        ev.push_back({now, step_now, ContactEventKind::kMade, a, static_cast<std::int32_t>(b)});
-        touching[k] = 1;
-      }
-      const double d = std::sqrt(d2);
-      const double inv_d = 1.0 / d;
-      const double nx = dx * inv_d, ny = dy * inv_d;
-      const double overlap = rs - d;
-      const double dvx = vx[a] - vx[b], dvy = vy[a] - vy[b];
-      const double ca = rad[a] - 0.5 * overlap, cb = rad[b] - 0.5 * overlap;
-      ContactKinematics kin;
-      kin.overlap = overlap;
-      kin.nx = nx;
-      kin.ny = ny;
-      kin.approach_rate = dvx * nx + dvy * ny;
-      kin.slip_rate = -dvx * ny + dvy * nx + om[a] * ca + om[b] * cb;
-      kin.r_star = rstar[k];
-      kin.m_star = mstar[k];
-      ShearHistory hist = history[k];
-      const ContactForce f = evaluate_contact(law, kin, hist, history_dt);
-      if (update_history) history[k] = hist;
-      pfx[k] = -f.normal * nx - f.tangential * ny;
-      pfy[k] = -f.normal * ny + f.tangential * nx;
-      pti[k] = ca * f.tangential;
-      ptj[k] = cb * f.tangential;
-      if (record) {
-        p.normal_force[k] = static_cast<float>(std::max(0.0, f.normal));
-        p.tangential_force[k] = static_cast<float>(-f.tangential);
-      }
-      if (overlap > max_overlap * std::min(rad[a], rad[b]))
-        note_blow_up(blow, fmt::format("overlap of grains {} and {} is {:.3g} of the smaller radius (limit run.max_overlap = {})",
-                                       a, b, overlap / std::min(rad[a], rad[b]), max_overlap),
-                     a, b);
-    }
+    pair_range<All>(begin, end, record, thread_events_[static_cast<std::size_t>(tid)],
+                    thread_blow_[static_cast<std::size_t>(tid)]);
     split.record(tid, omp_get_wtime() - start);
   }
   split.finish();
+  gather_pair_output(threads);
+}
+
+void World::reserve_thread_slots(int threads) {
+  if (thread_events_.size() < static_cast<std::size_t>(threads)) {
+    thread_events_.resize(static_cast<std::size_t>(threads));
+    thread_blow_.resize(static_cast<std::size_t>(threads));
+    thread_max_.resize(static_cast<std::size_t>(threads));
+    thread_bad_.resize(static_cast<std::size_t>(threads));
+  }
+  for (int t = 0; t < threads; ++t) {
+    thread_events_[static_cast<std::size_t>(t)].clear();
+    thread_blow_[static_cast<std::size_t>(t)].detected = false;
+  }
+}
+
+void World::gather_boundary_output() {
+  events_.insert(events_.end(), boundary_events_.begin(), boundary_events_.end());
+  if (boundary_blow_.detected) note_blow_up(blow_up_, boundary_blow_.what, boundary_blow_.body, boundary_blow_.other);
+}
+
+void World::gather_pair_output(int threads) {
   for (int t = 0; t < threads; ++t) {
     const auto& e = thread_events_[static_cast<std::size_t>(t)];
     events_.insert(events_.end(), e.begin(), e.end());
@@ -369,7 +452,7 @@ void World::pair_forces(bool record) {
   }
 }
 
-void World::boundary_forces(bool record) {
+void World::boundary_forces(bool record, std::vector<ContactEvent>& ev, BlowUp& blow) {
   GrainStore& g = grains_;
   BoundaryPairs& bp = neighbours_.boundary();
   const double now = time();
@@ -403,7 +486,8 @@ void World::boundary_forces(bool record) {
     }
     if (overlap <= 0.0) {
       if (bp.touching[k]) {
-        events_.push_back({now, step_, ContactEventKind::kBroken, a, other});
+        ev.push_back({now, step_, ContactEventKind::kBroken, a, other});
+        count_contact(a, -1);
         bp.touching[k] = 0;
         bp.history[k] = {};
         bp.fx[k] = bp.fy[k] = bp.torque[k] = 0.0;
@@ -412,7 +496,8 @@ void World::boundary_forces(bool record) {
       continue;
     }
     if (!bp.touching[k]) {
-      events_.push_back({now, step_, ContactEventKind::kMade, a, other});
+      ev.push_back({now, step_, ContactEventKind::kMade, a, other});
+      count_contact(a, 1);
       bp.touching[k] = 1;
     }
     const double dvx = g.vx[a] - vbx, dvy = g.vy[a] - vby;
@@ -435,7 +520,7 @@ void World::boundary_forces(bool record) {
       bp.tangential_force[k] = static_cast<float>(-f.tangential);
     }
     if (overlap > max_overlap_ * r)
-      note_blow_up(blow_up_, fmt::format("overlap of grain {} with {} is {:.3g} of its radius (limit run.max_overlap = {})", a,
+      note_blow_up(blow, fmt::format("overlap of grain {} with {} is {:.3g} of its radius (limit run.max_overlap = {})", a,
                                          other >= 0 ? std::string("the intruder") : fmt::format("wall {}", other), overlap / r,
                                          max_overlap_),
                    a, other);
@@ -449,12 +534,14 @@ void World::finish(double h) {
     finish_step<false>(h);
 }
 
+// Second half kick of grains [begin, end) of the list (with the basal rule and the sleep
+// tests). Returns the lowest grain with a non-finite state (or the largest int64); adds
+// the sleepers that woke to `woke`.
 template <bool All>
-void World::finish_step(double h) {
+std::int64_t World::finish_range(std::int64_t begin, std::int64_t end, double h, std::int64_t& woke) {
   GrainStore& g = grains_;
   const GrainPairs& p = neighbours_.pairs();
   const BoundaryPairs& bp = neighbours_.boundary();
-  const std::int64_t n = All ? static_cast<std::int64_t>(g.size()) : static_cast<std::int64_t>(active_.size());
   const std::uint32_t* __restrict list = active_.data();
   const BasalLaw basal = basal_;
   const bool basal_on = basal.enabled();
@@ -463,12 +550,11 @@ void World::finish_step(double h) {
   const double still_speed = speed_.sleep_speed;
   const double delay = speed_.sleep_delay;
   std::int64_t bad = std::numeric_limits<std::int64_t>::max();
-  std::int64_t woke = 0;
   const std::uint32_t* __restrict first = p.first_begin.data();
   const std::uint32_t* __restrict second = p.second_begin.data();
   const std::uint32_t* __restrict second_pair = p.second_pair.data();
   const std::uint32_t* __restrict bbegin = bp.grain_begin.data();
-  const std::uint16_t* __restrict touches = contacts_.data();
+  const std::uint32_t* __restrict touches = contacts_.data();
   const double* __restrict pfx = p.fx.data();
   const double* __restrict pfy = p.fy.data();
   const double* __restrict pti = p.torque_i.data();
@@ -491,8 +577,82 @@ void World::finish_step(double h) {
   std::uint8_t* __restrict held_flag = g.held.data();
   std::uint8_t* __restrict asleep = g.asleep.data();
   std::uint32_t* __restrict still_steps = g.still_steps.data();
+  for (std::int64_t q = begin; q < end; ++q) {
+    const std::int64_t k = All ? q : list[q];
+    // Gather in a fixed order: pairs where the grain is first, then second, then boundaries.
+    // Sleeping pairs keep the forces they had when they fell asleep.
+    double fx = 0.0, fy = 0.0, tq = 0.0;
+    if (touches[k] != 0) {
+      for (std::uint32_t s = first[k]; s < first[k + 1]; ++s) {
+        fx += pfx[s];
+        fy += pfy[s];
+        tq += pti[s];
+      }
+      for (std::uint32_t s = second[k]; s < second[k + 1]; ++s) {
+        const std::uint32_t c = second_pair[s];
+        fx -= pfx[c];
+        fy -= pfy[c];
+        tq += ptj[c];
+      }
+      for (std::uint32_t s = bbegin[k]; s < bbegin[k + 1]; ++s) {
+        fx += bfx[s];
+        fy += bfy[s];
+        tq += btq[s];
+      }
+    }
+    cfx[k] = fx;
+    cfy[k] = fy;
+    if (!All && asleep[k]) {
+      // A sleeper next to awake grains stays asleep while static friction holds it and its
+      // torque could not turn it past the still speed within the sleep delay; else it
+      // wakes and takes this step as an awake grain (its v = omega = 0 are exact).
+      const double limit = basal.static_force * mass[k];
+      const bool holds = basal_on && fx * fx + fy * fy <= limit * limit;
+      const bool turns = std::fabs(tq) * ii[k] * rad[k] * delay > still_speed;
+      if (holds && !turns) continue;
+      asleep[k] = 0;
+      still_steps[k] = 0;
+      ++woke;
+    }
+    torque[k] = tq;
+    bool held = false;
+    if (basal_work) {
+      const BasalOutcome o = apply_basal(basal, mass[k], vx[k], vy[k], fx, fy);
+      fx = o.fx;
+      fy = o.fy;
+      held = basal_on && o.held;
+    }
+    gfx[k] = fx;
+    gfy[k] = fy;
+    held_flag[k] = held;
+    if (held) {
+      vx[k] = 0.0;
+      vy[k] = 0.0;
+    } else {
+      vx[k] += h * fx * im[k];
+      vy[k] += h * fy * im[k];
+    }
+    om[k] += h * tq * ii[k];
+    if (sleep_on) {
+      // Still: held, and neither turning nor pushed to turn faster than the still speed; or
+      // held with no contact load at all (a free spinner: only its angle changes, exactly).
+      const bool unloaded = fx == 0.0 && fy == 0.0 && tq == 0.0 && cfx[k] == 0.0 && cfy[k] == 0.0;
+      const bool still = held && (unloaded || (std::fabs(om[k]) * rad[k] <= still_speed &&
+                                               std::fabs(tq) * ii[k] * rad[k] * delay <= still_speed));
+      still_steps[k] = still ? std::min<std::uint32_t>(still_steps[k] + 1, 0x7fffffffu) : 0u;
+    }
+    if (!std::isfinite(vx[k] + vy[k] + om[k])) bad = std::min(bad, k);
+  }
+  return bad;
+}
+
+template <bool All>
+void World::finish_step(double h) {
+  const std::int64_t n = All ? static_cast<std::int64_t>(grains_.size()) : static_cast<std::int64_t>(active_.size());
+  std::int64_t bad = std::numeric_limits<std::int64_t>::max();
+  std::int64_t woke = 0;
   const int threads = thread_count(n);
-  WorkSplit& split = split_[kFinishSplit];
+  WorkSplit& split = split_[kGrainSplit];
   split.start(threads);
 #pragma omp parallel num_threads(threads) reduction(min : bad) reduction(+ : woke)
   {
@@ -500,81 +660,22 @@ void World::finish_step(double h) {
     const double start = omp_get_wtime();
     std::int64_t begin, end;
     split.range(tid, n, begin, end);
-    for (std::int64_t q = begin; q < end; ++q) {
-      const std::int64_t k = All ? q : list[q];
-      // Gather in a fixed order: pairs where the grain is first, then second, then boundaries.
-      // Sleeping pairs keep the forces they had when they fell asleep.
-      double fx = 0.0, fy = 0.0, tq = 0.0;
-      if (touches[k] != 0) {
-        for (std::uint32_t s = first[k]; s < first[k + 1]; ++s) {
-          fx += pfx[s];
-          fy += pfy[s];
-          tq += pti[s];
-        }
-        for (std::uint32_t s = second[k]; s < second[k + 1]; ++s) {
-          const std::uint32_t c = second_pair[s];
-          fx -= pfx[c];
-          fy -= pfy[c];
-          tq += ptj[c];
-        }
-        for (std::uint32_t s = bbegin[k]; s < bbegin[k + 1]; ++s) {
-          fx += bfx[s];
-          fy += bfy[s];
-          tq += btq[s];
-        }
-      }
-      cfx[k] = fx;
-      cfy[k] = fy;
-      if (!All && asleep[k]) {
-        // A sleeper next to awake grains stays asleep while static friction holds it and its
-        // torque could not turn it past the still speed within the sleep delay; else it
-        // wakes and takes this step as an awake grain (its v = omega = 0 are exact).
-        const double limit = basal.static_force * mass[k];
-        const bool holds = basal_on && fx * fx + fy * fy <= limit * limit;
-        const bool turns = std::fabs(tq) * ii[k] * rad[k] * delay > still_speed;
-        if (holds && !turns) continue;
-        asleep[k] = 0;
-        still_steps[k] = 0;
-        ++woke;
-      }
-      torque[k] = tq;
-      bool held = false;
-      if (basal_work) {
-        const BasalOutcome o = apply_basal(basal, mass[k], vx[k], vy[k], fx, fy);
-        fx = o.fx;
-        fy = o.fy;
-        held = basal_on && o.held;
-      }
-      gfx[k] = fx;
-      gfy[k] = fy;
-      held_flag[k] = held;
-      if (held) {
-        vx[k] = 0.0;
-        vy[k] = 0.0;
-      } else {
-        vx[k] += h * fx * im[k];
-        vy[k] += h * fy * im[k];
-      }
-      om[k] += h * tq * ii[k];
-      if (sleep_on) {
-        // Still: held, and neither turning nor pushed to turn faster than the still speed; or
-        // held with no contact load at all (a free spinner: only its angle changes, exactly).
-        const bool unloaded = fx == 0.0 && fy == 0.0 && tq == 0.0 && cfx[k] == 0.0 && cfy[k] == 0.0;
-        const bool still = held && (unloaded || (std::fabs(om[k]) * rad[k] <= still_speed &&
-                                                 std::fabs(tq) * ii[k] * rad[k] * delay <= still_speed));
-        still_steps[k] = still ? std::min<std::uint32_t>(still_steps[k] + 1, 0x7fffffffu) : 0u;
-      }
-      if (!std::isfinite(vx[k] + vy[k] + om[k])) bad = std::min(bad, k);
-    }
+    bad = std::min(bad, finish_range<All>(begin, end, h, woke));
     split.record(tid, omp_get_wtime() - start);
   }
   split.finish();
+  after_finish(bad, woke);
+}
+
+void World::after_finish(std::int64_t bad, std::int64_t woke) {
+  const GrainStore& g = grains_;
   if (woke > 0) {
+    const auto n = static_cast<std::int64_t>(active_.size());
     wakes_ += woke;
     // add_awake appends to active_: index it afresh (no pointer into it survives).
     for (std::int64_t q = 0; q < n; ++q) {
       const std::uint32_t k = active_[static_cast<std::size_t>(q)];
-      if (!asleep[k] && !in_awake_[k]) add_awake(k);
+      if (!g.asleep[k] && !in_awake_[k]) add_awake(k);
     }
   }
   if (bad != std::numeric_limits<std::int64_t>::max())
@@ -817,7 +918,7 @@ std::size_t World::memory_bytes() const {
                         &g.inv_mass, &g.inv_inertia, &g.angle, &g.mass, &g.x_ref, &g.y_ref})
     total += v->capacity() * sizeof(double);
   total += g.held.capacity() + g.asleep.capacity() + g.still_steps.capacity() * sizeof(std::uint32_t);
-  total += contacts_.capacity() * sizeof(std::uint16_t);
+  total += contacts_.capacity() * sizeof(std::uint32_t);
   total += (awake_.capacity() + active_.capacity() + active_pairs_.capacity() + active_boundary_.capacity()) *
                sizeof(std::uint32_t) + mark_.capacity() + in_awake_.capacity() + in_active_.capacity() + in_active_pair_.capacity() +
            spinners_.capacity() * sizeof(std::uint32_t);

@@ -100,15 +100,42 @@ class World {
 
  private:
   void update_intruder();
+  // The step in pieces. Each `*_range` does items [begin, end) of its loop (all grains or
+  // pairs when All, else the index lists of what is awake) and is called by one thread;
+  // the wrappers run one parallel region per loop; step_in_one_region runs the whole step
+  // of an all-awake world in a single region (two barriers instead of three regions).
+  template <bool All>
+  double kick_range(std::int64_t begin, std::int64_t end);
   template <bool All>
   double kick_drift();
   template <bool All>
+  void pair_range(std::int64_t begin, std::int64_t end, bool record, std::vector<ContactEvent>& events, BlowUp& blow);
+  template <bool All>
   void pair_forces(bool record);
+  template <bool All>
+  std::int64_t pair_count() const {
+    return All ? static_cast<std::int64_t>(neighbours_.pairs().size()) : static_cast<std::int64_t>(active_pairs_.size());
+  }
   void compute_forces(bool record);
-  void boundary_forces(bool record);
+  void boundary_forces(bool record, std::vector<ContactEvent>& events, BlowUp& blow);
+  template <bool All>
+  std::int64_t finish_range(std::int64_t begin, std::int64_t end, double half_dt, std::int64_t& woke);
   template <bool All>
   void finish_step(double half_dt);
   void finish(double half_dt);
+  void after_finish(std::int64_t bad, std::int64_t woke);
+  void step_in_one_region(bool record);
+  // Per-thread output slots for `threads` threads, emptied; and their gathering in thread
+  // order (the serial order), pair events before boundary events.
+  void reserve_thread_slots(int threads);
+  void gather_pair_output(int threads);
+  void gather_boundary_output();
+  // One contact more or less for a grain (atomic: pairs of one grain may be on two threads).
+  void count_contact(std::uint32_t grain, int change) {
+    std::uint32_t& c = contacts_[grain];
+#pragma omp atomic
+    c += static_cast<std::uint32_t>(change);
+  }
   // Sleeping: the index lists of what must be computed, the wake-ups of this step's
   // contact events, and the periodic decision of who falls asleep.
   void build_active_lists();
@@ -121,10 +148,9 @@ class World {
   void sort_events(std::size_t first, std::size_t boundary_first);
   void fall_asleep();
   // Contacts per grain (grain pairs and boundaries), counted afresh at every neighbour build
-  // and kept up by the contact events: a grain without any has zero contact force, and its
+  // and kept up where contacts are made and broken: a grain without any has zero contact force, and its
   // gather is skipped (exact: every force slot of a pair that does not touch is zero).
   void count_contacts();
-  void update_contact_counts(std::size_t first_event);
   bool all_awake() const { return awake_.size() == grains_.size(); }
   // Threads for a loop of n items: one below parallel_min().
   static int thread_count(std::int64_t n) { return n >= parallel_min_ ? omp_get_max_threads() : 1; }
@@ -153,7 +179,7 @@ class World {
   std::vector<std::uint32_t> active_pairs_;   // grain pairs with an awake grain
   std::vector<std::uint32_t> active_boundary_;  // boundary pairs of awake grains, and every intruder pair
   std::vector<std::uint32_t> spinners_;       // sleepers without contacts that still turn
-  std::vector<std::uint16_t> contacts_;       // touching pairs and boundaries per grain
+  std::vector<std::uint32_t> contacts_;       // touching pairs and boundaries per grain
   std::vector<std::uint8_t> mark_;            // scratch per grain
   std::vector<std::uint8_t> in_awake_, in_active_;  // membership of awake_ and active_
   std::vector<std::uint8_t> in_active_pair_;        // membership of active_pairs_
@@ -167,9 +193,14 @@ class World {
   std::vector<ContactEvent> events_;
   std::vector<std::vector<ContactEvent>> thread_events_;
   std::vector<BlowUp> thread_blow_;
-  // The split of the three parallel loops among threads, each following the threads' speed.
-  enum { kKickSplit, kPairSplit, kFinishSplit };
-  WorkSplit split_[3];
+  std::vector<double> thread_max_;       // largest grain displacement^2 of each thread's range
+  std::vector<std::int64_t> thread_bad_;  // lowest non-finite grain of each thread's range
+  std::vector<ContactEvent> boundary_events_;
+  BlowUp boundary_blow_;
+  // How the grain loops (kick and finish: the same ranges, so each core keeps its grains
+  // in its cache) and the pair loop are split among threads, following their speed.
+  enum { kGrainSplit, kPairSplit };
+  WorkSplit split_[2];
   BlowUp blow_up_;
 };
 
