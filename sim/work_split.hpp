@@ -46,14 +46,27 @@ class WorkSplit {
       speed_[t] = share_[t] / seconds_[t];
       total += speed_[t];
     }
-    const double floor = 0.1 / static_cast<double>(nt);
     double sum = 0.0;
     for (std::size_t t = 0; t < nt; ++t) {
-      const double target = speed_[t] / total;
-      share_[t] = std::max(floor, (1.0 - kRate) * share_[t] + kRate * target);
+      share_[t] = (1.0 - kRate) * share_[t] + kRate * speed_[t] / total;
       sum += share_[t];
     }
-    for (double& s : share_) s /= sum;
+    // Normalise, then lift shares below the floor to it and take the difference from the
+    // others in proportion.
+    const double floor = 0.1 / static_cast<double>(nt);
+    double deficit = 0.0, rest = 0.0;
+    for (double& s : share_) {
+      s /= sum;
+      if (s < floor) {
+        deficit += floor - s;
+        s = floor;
+      } else {
+        rest += s;
+      }
+    }
+    if (deficit > 0.0)
+      for (double& s : share_)
+        if (s > floor) s -= deficit * s / rest;
   }
   double share(int t) const { return share_[static_cast<std::size_t>(t)]; }
 

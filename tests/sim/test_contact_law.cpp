@@ -74,7 +74,9 @@ TEST(ContactLaw, SlidingContactStaysOnTheCoulombLimit) {
     const auto f = sim::evaluate_contact(law, {delta, 0.6, 0.8, 0.0, slip, rs, ms}, h, dt);
     const double limit = law.friction * std::fabs(f.normal);
     // Sticking: the elastic part is within Coulomb (the damping may add to it, as in LIGGGHTS).
-    if (!f.sliding) EXPECT_LE(kt * std::hypot(h.x, h.y), limit * (1 + 1e-12)) << "step " << k;
+    if (!f.sliding) {
+      EXPECT_LE(kt * std::hypot(h.x, h.y), limit * (1 + 1e-12)) << "step " << k;
+    }
     if (f.sliding) {
       slid = true;
       EXPECT_REL(kt * std::hypot(h.x, h.y), limit, 1e-12);

@@ -142,7 +142,9 @@ TEST(Sleeping, ALoadAboveStaticFrictionWakesASleeperThroughAnOldContact) {
     on.step(k == 3999);
     off.step(k == 3999);
     if (woke_at < 0 && !on.grains().asleep[1]) woke_at = k;
-    if (woke_at < 0) ASSERT_TRUE(on.events().empty());  // no contact made or broken woke it
+    if (woke_at < 0) {
+      ASSERT_TRUE(on.events().empty());  // no contact made or broken woke it
+    }
   }
   EXPECT_GE(woke_at, 0);
   EXPECT_GT(on.grains().x[1], 4e-3 - 1e-9 + 1e-6);  // it moved

@@ -1,0 +1,66 @@
+// WorkSplit: per-thread ranges that follow the threads' measured speed.
+#include <gtest/gtest.h>
+
+#include "sim/work_split.hpp"
+
+using chainscope::sim::WorkSplit;
+
+namespace {
+
+// The ranges of every thread tile [0, n) in thread order, without gaps or overlaps.
+void expect_tiling(const WorkSplit& split, int threads, std::int64_t n) {
+  std::int64_t next = 0;
+  for (int t = 0; t < threads; ++t) {
+    std::int64_t begin, end;
+    split.range(t, n, begin, end);
+    EXPECT_EQ(begin, next) << "thread " << t;
+    EXPECT_LE(begin, end);
+    next = end;
+  }
+  EXPECT_EQ(next, n);
+}
+
+}  // namespace
+
+TEST(WorkSplit, EqualSharesAtFirstAndRangesTile) {
+  WorkSplit split;
+  split.start(3);
+  for (const std::int64_t n : {0, 1, 2, 7, 1000, 15364}) expect_tiling(split, 3, n);
+  std::int64_t b, e;
+  split.range(1, 900, b, e);
+  EXPECT_EQ(b, 300);
+  EXPECT_EQ(e, 600);
+}
+
+TEST(WorkSplit, SharesFollowSpeedTowardsEqualTimes) {
+  // Thread 1 is twice as slow per item: equal times need shares 2/3 and 1/3.
+  WorkSplit split;
+  split.start(2);
+  for (int call = 0; call < 400; ++call) {
+    split.record(0, split.share(0) * 1.0);
+    split.record(1, split.share(1) * 2.0);
+    split.finish();
+  }
+  EXPECT_NEAR(split.share(0), 2.0 / 3.0, 1e-6);
+  EXPECT_NEAR(split.share(1), 1.0 / 3.0, 1e-6);
+  expect_tiling(split, 2, 15364);
+}
+
+TEST(WorkSplit, AStalledThreadKeepsAFloorAndANewCountResets) {
+  WorkSplit split;
+  split.start(2);
+  for (int call = 0; call < 400; ++call) {
+    split.record(0, split.share(0) * 1.0);
+    split.record(1, split.share(1) * 1e6);  // nearly stopped
+    split.finish();
+  }
+  EXPECT_GE(split.share(1), 0.1 / 2 - 1e-12);
+  EXPECT_NEAR(split.share(0) + split.share(1), 1.0, 1e-12);
+  // A missing timing keeps the split as it is.
+  const double before = split.share(0);
+  split.record(1, 0.0);
+  split.finish();
+  EXPECT_EQ(split.share(0), before);
+  split.start(4);
+  for (int t = 0; t < 4; ++t) EXPECT_DOUBLE_EQ(split.share(t), 0.25);
+}
