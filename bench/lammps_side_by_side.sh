@@ -15,6 +15,7 @@ rounds="${1:-5}"
 steps="${2:-20000}"
 dt=3.2e-6
 bin="${CHAINSCOPE_BIN:-$root/build/release/chainscope}"  # or a build of your own
+[ -e "$bin" ] && bin="$(cd "$(dirname "$bin")" && pwd)/$(basename "$bin")"  # the script changes folder
 [ -x "$bin" ] || bash "$root/scripts/build.sh" release >/dev/null
 command -v lmp >/dev/null || { echo "lammps is missing: apt-get install -y lammps" >&2; exit 1; }
 work="$(mktemp -d)"
