@@ -1,4 +1,4 @@
-// chainscope bench [--quick] [--seeds N] [-o bench/results/<machine>.csv] [--work-dir DIR] [--keep]
+// chainscope bench [--quick] [--seeds N] [--set KEY=VALUE ...] [-o bench/results/<machine>.csv] [--work-dir DIR] [--keep]
 #include <fmt/core.h>
 #include <unistd.h>
 
@@ -23,6 +23,7 @@ struct BenchOptions {
   std::string work_dir;
   bool keep = false;
   int seeds = 0;  // > 0: the ensemble plan
+  std::vector<std::string> sets;  // KEY=VALUE on top of every variant
 };
 
 std::string host_name() {
@@ -157,7 +158,10 @@ void run(const BenchOptions& o) {
                          : std::filesystem::path(o.work_dir);
   if (std::filesystem::exists(work) && !std::filesystem::is_empty(work))
     throw sim::InputError(fmt::format("--work-dir {}: exists and is not empty", work.string()));
-  const BenchPlan plan = o.seeds > 0 ? bench_ensemble_plan(o.quick, o.seeds) : bench_plan(o.quick);
+  BenchPlan plan = o.seeds > 0 ? bench_ensemble_plan(o.quick, o.seeds) : bench_plan(o.quick);
+  // Keys set here apply to every run (a key a variant sets itself is overridden too: the
+  // later --set wins, as on the command line of simulate).
+  for (auto& v : plan.variants) v.overrides.insert(v.overrides.end(), o.sets.begin(), o.sets.end());
   fmt::print("chainscope bench{}: {} runs of the bench scene (base physics; work in {})\n", o.quick ? " --quick" : "",
              plan.variants.size(), work.string());
   print_header();
@@ -196,6 +200,7 @@ void add_bench_command(CLI::App& app) {
   cmd->add_option("--machine", opts->machine, "Machine name for the file and the rows (default: the host name)");
   cmd->add_option("--work-dir", opts->work_dir, "Folder for the runs' files (default: a new temporary folder)");
   cmd->add_flag("--keep", opts->keep, "Keep the run files and reports of every variant");
+  cmd->add_option("--set", opts->sets, "KEY=VALUE on top of every run's scene (e.g. speed.sleep_speed=5e-5); repeatable");
   cmd->add_option("--seeds", opts->seeds,
                   "Ensemble: the reference and the default skips from each of N packings (grains.seed 1..N), paired; "
                   "reports the mean differences and their standard errors against the accuracy bars")
