@@ -1,4 +1,5 @@
-// CSV output of the reports: a header line, then rows of fields separated by commas.
+// CSV output of the reports: a header line, then rows of fields separated by commas. A text
+// field holding a comma, a quote or a line break is quoted as RFC 4180 says (a quote doubled).
 // Numbers are written with fmt's shortest round-trip form, so a file is the same bytes
 // whether the analysis ran in-situ or from a run file; NaN is written "nan".
 #pragma once
@@ -9,6 +10,7 @@
 #include <initializer_list>
 #include <string>
 #include <string_view>
+#include <type_traits>
 
 #include "sim/errors.hpp"
 
@@ -64,7 +66,21 @@ class CsvWriter {
   void append_field(const T& v, bool& first) {
     if (!first) buffer_.push_back(',');
     first = false;
-    fmt::format_to(std::back_inserter(buffer_), "{}", v);
+    if constexpr (std::is_convertible_v<const T&, std::string_view>) {
+      const std::string_view text(v);
+      if (text.find_first_of(",\"\r\n") == std::string_view::npos) {
+        buffer_.append(text);
+        return;
+      }
+      buffer_.push_back('"');
+      for (const char c : text) {
+        if (c == '"') buffer_.push_back('"');
+        buffer_.push_back(c);
+      }
+      buffer_.push_back('"');
+    } else {
+      fmt::format_to(std::back_inserter(buffer_), "{}", v);
+    }
   }
 
   std::FILE* file_ = nullptr;
