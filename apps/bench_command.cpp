@@ -11,6 +11,7 @@
 #include "apps/plot.hpp"
 #include "apps/report_csv.hpp"
 #include "sim/errors.hpp"
+#include "sim/scene_loader.hpp"
 
 namespace chainscope::apps {
 
@@ -147,6 +148,14 @@ void summarise_ensemble(const std::filesystem::path& path, const std::string& ma
 }
 
 void run(const BenchOptions& o) {
+  BenchPlan plan = o.seeds > 0 ? bench_ensemble_plan(o.quick, o.seeds) : bench_plan(o.quick);
+  // Keys set here apply to every run (a key a variant sets itself is overridden too: the
+  // later --set wins, as on the command line of simulate). Every variant's scene is checked
+  // before anything is created, so a bad --set fails at once and leaves nothing behind.
+  for (auto& v : plan.variants) {
+    v.overrides.insert(v.overrides.end(), o.sets.begin(), o.sets.end());
+    sim::load_scene_string(plan.scene_toml, "bench scene", {}, v.overrides);
+  }
   const std::string machine = o.machine.empty() ? host_name() : o.machine;
   const std::filesystem::path out =
       o.output.empty() ? std::filesystem::path("bench") / "results" /
@@ -158,10 +167,6 @@ void run(const BenchOptions& o) {
                          : std::filesystem::path(o.work_dir);
   if (std::filesystem::exists(work) && !std::filesystem::is_empty(work))
     throw sim::InputError(fmt::format("--work-dir {}: exists and is not empty", work.string()));
-  BenchPlan plan = o.seeds > 0 ? bench_ensemble_plan(o.quick, o.seeds) : bench_plan(o.quick);
-  // Keys set here apply to every run (a key a variant sets itself is overridden too: the
-  // later --set wins, as on the command line of simulate).
-  for (auto& v : plan.variants) v.overrides.insert(v.overrides.end(), o.sets.begin(), o.sets.end());
   fmt::print("chainscope bench{}: {} runs of the bench scene (base physics; work in {})\n", o.quick ? " --quick" : "",
              plan.variants.size(), work.string());
   print_header();
