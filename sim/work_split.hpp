@@ -15,9 +15,12 @@ namespace chainscope::sim {
 
 class WorkSplit {
  public:
-  // Prepares the shares of `threads` threads (equal shares when the count changes).
+  // Prepares the shares of `threads` threads (equal shares when the count changes). One
+  // thread takes everything and leaves the learned shares alone, so a loop that runs
+  // serially on some calls (little work) keeps its split for the next parallel one.
   void start(int threads) {
-    if (static_cast<int>(share_.size()) != threads) {
+    serial_ = threads == 1;
+    if (!serial_ && static_cast<int>(share_.size()) != threads) {
       share_.assign(static_cast<std::size_t>(threads), 1.0 / threads);
       seconds_.assign(static_cast<std::size_t>(threads), 0.0);
       speed_.assign(static_cast<std::size_t>(threads), 0.0);
@@ -25,6 +28,11 @@ class WorkSplit {
   }
   // Range [begin, end) of thread `t` over n items.
   void range(int t, std::int64_t n, std::int64_t& begin, std::int64_t& end) const {
+    if (serial_) {
+      begin = 0;
+      end = n;
+      return;
+    }
     double before = 0.0;
     for (int s = 0; s < t; ++s) before += share_[static_cast<std::size_t>(s)];
     const double upto = before + share_[static_cast<std::size_t>(t)];
@@ -34,12 +42,14 @@ class WorkSplit {
               : std::clamp<std::int64_t>(static_cast<std::int64_t>(upto * static_cast<double>(n) + 0.5), begin, n);
   }
   // Thread t took this long for its range (called by each thread in the region).
-  void record(int t, double seconds) { seconds_[static_cast<std::size_t>(t)] = seconds; }
+  void record(int t, double seconds) {
+    if (!serial_) seconds_[static_cast<std::size_t>(t)] = seconds;
+  }
   // After the region: move the shares a step towards equal times. Shares never fall below
   // a tenth of an equal share, so a thread that was stalled once gets work again.
   void finish() {
     const std::size_t nt = share_.size();
-    if (nt < 2) return;
+    if (serial_ || nt < 2) return;
     double total = 0.0;
     for (std::size_t t = 0; t < nt; ++t) {
       if (!(seconds_[t] > 0.0)) return;  // a thread without a timing: keep the split
@@ -73,6 +83,7 @@ class WorkSplit {
  private:
   static constexpr double kRate = 0.05;  // the split follows a change of speed within ~20 calls
   std::vector<double> share_, seconds_, speed_;
+  bool serial_ = false;
 };
 
 }  // namespace chainscope::sim

@@ -64,3 +64,27 @@ TEST(WorkSplit, AStalledThreadKeepsAFloorAndANewCountResets) {
   split.start(4);
   for (int t = 0; t < 4; ++t) EXPECT_DOUBLE_EQ(split.share(t), 0.25);
 }
+
+TEST(WorkSplit, ASerialCallTakesEverythingAndKeepsTheLearnedShares) {
+  WorkSplit split;
+  split.start(2);
+  for (int call = 0; call < 400; ++call) {
+    split.record(0, split.share(0) * 1.0);
+    split.record(1, split.share(1) * 3.0);
+    split.finish();
+  }
+  const double learned = split.share(0);
+  EXPECT_NEAR(learned, 0.75, 1e-6);
+  split.start(1);
+  std::int64_t b, e;
+  split.range(0, 1000, b, e);
+  EXPECT_EQ(b, 0);
+  EXPECT_EQ(e, 1000);
+  split.record(0, 1.0);
+  split.finish();
+  split.start(2);
+  EXPECT_EQ(split.share(0), learned);
+  split.range(1, 1000, b, e);
+  EXPECT_EQ(b, 750);
+  EXPECT_EQ(e, 1000);
+}
