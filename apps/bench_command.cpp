@@ -1,4 +1,4 @@
-// chainscope bench [--quick] [--seeds N] [--set KEY=VALUE ...] [-o bench/results/<machine>.csv] [--work-dir DIR] [--keep]
+// chainscope bench [--quick] [--seeds N [--first-seed K]] [--set KEY=VALUE ...] [-o bench/results/<machine>.csv] [--work-dir DIR] [--keep]
 #include <fmt/core.h>
 #include <unistd.h>
 
@@ -24,6 +24,7 @@ struct BenchOptions {
   std::string work_dir;
   bool keep = false;
   int seeds = 0;  // > 0: the ensemble plan
+  int first_seed = 1;
   std::vector<std::string> sets;  // KEY=VALUE on top of every variant
 };
 
@@ -148,7 +149,8 @@ void summarise_ensemble(const std::filesystem::path& path, const std::string& ma
 }
 
 void run(const BenchOptions& o) {
-  BenchPlan plan = o.seeds > 0 ? bench_ensemble_plan(o.quick, o.seeds) : bench_plan(o.quick);
+  if (o.first_seed != 1 && o.seeds == 0) throw sim::InputError("--first-seed needs --seeds N (an ensemble)");
+  BenchPlan plan = o.seeds > 0 ? bench_ensemble_plan(o.quick, o.seeds, o.first_seed) : bench_plan(o.quick);
   // Keys set here apply to every run (a key a variant sets itself is overridden too: the
   // later --set wins, as on the command line of simulate). Every variant's scene is checked
   // before anything is created, so a bad --set fails at once and leaves nothing behind.
@@ -210,6 +212,10 @@ void add_bench_command(CLI::App& app) {
                   "Ensemble: the reference and the default skips from each of N packings (grains.seed 1..N), paired; "
                   "reports the mean differences and their standard errors against the accuracy bars")
       ->check(CLI::Range(2, 1000));
+  cmd->add_option("--first-seed", opts->first_seed,
+                  "First packing of the ensemble (grains.seed K..K+N-1), to run disjoint ranges at once and combine them "
+                  "(bench/combine_ensembles.py)")
+      ->check(CLI::Range(1, 1000000));
   cmd->callback([opts] { run(*opts); });
 }
 

@@ -107,11 +107,12 @@ BenchPlan bench_plan(bool quick) {
   return plan;
 }
 
-BenchPlan bench_ensemble_plan(bool quick, int seeds) {
+BenchPlan bench_ensemble_plan(bool quick, int seeds, int first_seed) {
   if (seeds < 2) throw sim::InputError(fmt::format("--seeds {}: an ensemble needs at least 2 seeds", seeds));
+  if (first_seed < 1) throw sim::InputError(fmt::format("--first-seed {}: seeds start at 1", first_seed));
   BenchPlan plan;
   plan.scene_toml = quick ? kQuickScene : kBenchScene;
-  for (int s = 1; s <= seeds; ++s) {
+  for (int s = first_seed; s < first_seed + seeds; ++s) {
     const auto seed = static_cast<std::uint64_t>(s);
     plan.variants.push_back({fmt::format("reference, seed {}", s), kAllOff, 1, 0.0, seed});
     plan.variants.push_back({fmt::format("all skips, seed {}", s), {}, 1, 0.0, seed});

@@ -54,10 +54,12 @@ struct BenchPlan {
 // The full plan (about 12 minutes here) or the quick one (about 3 minutes).
 BenchPlan bench_plan(bool quick);
 // The ensemble plan: the reference and the default skips, each from `seeds` packings
-// (grains.seed = 1 ... seeds), in pairs: reference and skips of one seed start from the
-// same packing. A single run of this chaotic scene cannot resolve a 2 % change of <F_D>
-// (one grain moved by 0.1 nm changes it by more); an ensemble of paired runs can.
-BenchPlan bench_ensemble_plan(bool quick, int seeds);
+// (grains.seed = first_seed ... first_seed + seeds - 1), in pairs: reference and skips of
+// one seed start from the same packing. A single run of this chaotic scene cannot resolve
+// a 2 % change of <F_D> (one grain moved by 0.1 nm changes it by more); an ensemble of
+// paired runs can. Disjoint seed ranges can run at once (one core each) and be combined
+// (bench/combine_ensembles.py).
+BenchPlan bench_ensemble_plan(bool quick, int seeds, int first_seed = 1);
 
 // Mean of paired samples and of their differences, each with its standard error (the
 // spread over the pairs / sqrt(pairs)).

@@ -42,7 +42,8 @@ TEST(BenchCli, BadSetOrSeedsFailsBeforeAnythingIsWritten) {
   } cases[] = {{"--quick --set speed.nonsense=1", "speed.nonsense"},
                {"--quick --set run.dt=-1", "run.dt"},
                {"--quick --set nonsense", "KEY=VALUE"},
-               {"--quick --seeds 1", "--seeds"}};
+               {"--quick --seeds 1", "--seeds"},
+               {"--quick --first-seed 3", "--first-seed"}};
   for (const auto& c : cases) {
     const Outcome o = run_bench(dir, c.args);
     EXPECT_EQ(o.exit_code, 1) << c.args << ": " << o.err;

@@ -41,3 +41,14 @@ TEST(BenchEnsemble, PlanPairsEachSeedsReferenceWithItsSkips) {
   }
   EXPECT_THROW(apps::bench_ensemble_plan(true, 1), sim::InputError);
 }
+
+TEST(BenchEnsemble, PlanStartsAtTheFirstSeed) {
+  const apps::BenchPlan plan = apps::bench_ensemble_plan(false, 2, 9);
+  ASSERT_EQ(plan.variants.size(), 4u);
+  EXPECT_EQ(plan.variants[0].seed, 9u);
+  EXPECT_EQ(plan.variants[1].seed, 9u);
+  EXPECT_EQ(plan.variants[2].seed, 10u);
+  EXPECT_EQ(plan.variants[3].seed, 10u);
+  EXPECT_EQ(plan.variants[3].name, "all skips, seed 10");
+  EXPECT_THROW(apps::bench_ensemble_plan(false, 2, 0), sim::InputError);
+}
