@@ -86,7 +86,7 @@ struct Scene {
   // The skips of SPEC 7, each switchable off so `chainscope bench` can measure it.
   struct Speed {
     bool sleep = true;            // held, still grains with still neighbours are not integrated
-    double sleep_speed = 2.5e-4;    // m/s: a held grain is still while |omega| r and |torque| r delay / I stay at or below this
+    double sleep_speed = 5e-5;      // m/s: a held grain is still while |omega| r and |torque| r delay / I stay at or below this
     double sleep_delay = 0.0005;   // s: still this long (and its touching neighbours still) before it falls asleep
     bool skin_rebuild = true;     // false: rebuild the neighbour list on every step
     bool frictionless_skip = true;  // false: do the tangential work of frictionless pairs anyway
