@@ -20,6 +20,16 @@ void expect_tiling(const WorkSplit& split, int threads, std::int64_t n) {
   EXPECT_EQ(next, n);
 }
 
+// 400 calls of two threads whose time per item is 1 and `slow` (thread 1's per item).
+void train_two(WorkSplit& split, double slow) {
+  split.start(2);
+  for (int call = 0; call < 400; ++call) {
+    split.record(0, split.share(0) * 1.0);
+    split.record(1, split.share(1) * slow);
+    split.finish();
+  }
+}
+
 }  // namespace
 
 TEST(WorkSplit, EqualSharesAtFirstAndRangesTile) {
@@ -35,12 +45,7 @@ TEST(WorkSplit, EqualSharesAtFirstAndRangesTile) {
 TEST(WorkSplit, SharesFollowSpeedTowardsEqualTimes) {
   // Thread 1 is twice as slow per item: equal times need shares 2/3 and 1/3.
   WorkSplit split;
-  split.start(2);
-  for (int call = 0; call < 400; ++call) {
-    split.record(0, split.share(0) * 1.0);
-    split.record(1, split.share(1) * 2.0);
-    split.finish();
-  }
+  train_two(split, 2.0);
   EXPECT_NEAR(split.share(0), 2.0 / 3.0, 1e-6);
   EXPECT_NEAR(split.share(1), 1.0 / 3.0, 1e-6);
   expect_tiling(split, 2, 15364);
@@ -48,12 +53,7 @@ TEST(WorkSplit, SharesFollowSpeedTowardsEqualTimes) {
 
 TEST(WorkSplit, AStalledThreadKeepsAFloorAndANewCountResets) {
   WorkSplit split;
-  split.start(2);
-  for (int call = 0; call < 400; ++call) {
-    split.record(0, split.share(0) * 1.0);
-    split.record(1, split.share(1) * 1e6);  // nearly stopped
-    split.finish();
-  }
+  train_two(split, 1e6);  // thread 1 nearly stopped
   EXPECT_GE(split.share(1), 0.1 / 2 - 1e-12);
   EXPECT_NEAR(split.share(0) + split.share(1), 1.0, 1e-12);
   // A missing timing keeps the split as it is.
@@ -67,12 +67,7 @@ TEST(WorkSplit, AStalledThreadKeepsAFloorAndANewCountResets) {
 
 TEST(WorkSplit, ASerialCallTakesEverythingAndKeepsTheLearnedShares) {
   WorkSplit split;
-  split.start(2);
-  for (int call = 0; call < 400; ++call) {
-    split.record(0, split.share(0) * 1.0);
-    split.record(1, split.share(1) * 3.0);
-    split.finish();
-  }
+  train_two(split, 3.0);
   const double learned = split.share(0);
   EXPECT_NEAR(learned, 0.75, 1e-6);
   split.start(1);
