@@ -30,8 +30,16 @@ def main(paths):
         sys.exit("usage: combine_ensembles.py ENSEMBLE.csv ...")
     pairs = {}  # seed -> {"reference": row, "skips": row}
     for path in paths:
-        with open(path, newline="") as f:
-            for row in csv.DictReader(f):
+        try:
+            f = open(path, newline="")
+        except OSError as e:
+            sys.exit(f"{path}: cannot read ({e.strerror})")
+        with f:
+            reader = csv.DictReader(f)
+            missing = [c for c in ["variant", "seed"] + [c for _, c in OBSERVABLES] if c not in (reader.fieldnames or [])]
+            if missing:
+                sys.exit(f"{path}: not a bench ensemble table (no column {', '.join(missing)})")
+            for row in reader:
                 side = "reference" if row["variant"].startswith("reference") else \
                        "skips" if row["variant"].startswith("all skips") else None
                 if side is None:
