@@ -65,9 +65,11 @@ struct ContactForce {
 };
 
 // One step of the law. `history` is advanced by slip_rate * dt and projected onto the
-// current tangent, then rescaled if the contact slides.
-inline ContactForce evaluate_contact(const PairLaw& law, const ContactKinematics& k,
-                                     ShearHistory& history, double dt) {
+// current tangent, then rescaled if the contact slides. Tangential = false: the law of a
+// frictionless pair with its tangential work skipped (law.frictionless()); a loop over
+// contacts of one law calls this form directly, so that nothing in it branches.
+template <bool Tangential>
+inline ContactForce contact_force(const PairLaw& law, const ContactKinematics& k, ShearHistory& history, double dt) {
   constexpr double kDampingFactor = -1.8257418583505538;  // -2 sqrt(5/6)
   const double root = std::sqrt(k.r_star * k.overlap);    // sqrt(R* delta_n), m
   const double s_n = 2.0 * law.e_star * root;             // S_n, N/m
@@ -78,7 +80,7 @@ inline ContactForce evaluate_contact(const PairLaw& law, const ContactKinematics
   f.normal = k_n * k.overlap + gamma_n * k.approach_rate;
   f.tangential = 0.0;
   f.sliding = false;
-  if (law.frictionless()) return f;
+  if constexpr (!Tangential) return f;
 
   // xi += v_t dt, then remove the normal part (length not restored).
   const double tx = -k.ny, ty = k.nx;
@@ -97,18 +99,23 @@ inline ContactForce evaluate_contact(const PairLaw& law, const ContactKinematics
   // limit = 0 (mu = 0, or F_n = 0 exactly): Coulomb allows no tangential force at all,
   // not even the damping term; so a frictionless pair gives the same zero force whether
   // its tangential work is skipped or done.
-  if (elastic > limit || limit == 0.0) {
-    const double scale = elastic > 0.0 ? limit / elastic : 0.0;
-    xi_x *= scale;
-    xi_y *= scale;
-    f.tangential = -k_t * xi_t * scale;
-    f.sliding = true;
-  } else {
-    f.tangential = -k_t * xi_t - gamma_t * k.slip_rate;
-  }
-  history.x = xi_x;
-  history.y = xi_y;
+  // Selections, not branches, so that a loop over contacts vectorises: each contact gets
+  // the same operations as a branch would give it (the division is guarded, not skipped).
+  const bool slides = (elastic > limit) | (limit == 0.0);
+  const double ratio = limit / (elastic > 0.0 ? elastic : 1.0);
+  const double scale = elastic > 0.0 ? ratio : 0.0;
+  const double sliding_force = -k_t * xi_t * scale;
+  const double sticking_force = -k_t * xi_t - gamma_t * k.slip_rate;
+  const double xi_x_sliding = xi_x * scale, xi_y_sliding = xi_y * scale;
+  f.sliding = slides;
+  f.tangential = slides ? sliding_force : sticking_force;
+  history.x = slides ? xi_x_sliding : xi_x;
+  history.y = slides ? xi_y_sliding : xi_y;
   return f;
+}
+
+inline ContactForce evaluate_contact(const PairLaw& law, const ContactKinematics& k, ShearHistory& history, double dt) {
+  return law.frictionless() ? contact_force<false>(law, k, history, dt) : contact_force<true>(law, k, history, dt);
 }
 
 }  // namespace chainscope::sim
