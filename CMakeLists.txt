@@ -12,11 +12,6 @@ endif()
 option(CHAINSCOPE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CHAINSCOPE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(CHAINSCOPE_BUILD_BENCH "Build the Google Benchmark kernels" ON)
-# The simulator compiled for the building machine's CPU: the contact law's vector lanes as
-# wide as it has (AVX-512 here). Results are the same to the last bit either way (no fused
-# multiply-add, and every lane does the scalar operations); turn it off for a binary that
-# must run on another CPU.
-option(CHAINSCOPE_NATIVE "Compile the simulator with -march=native" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
@@ -31,7 +26,7 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 # Options and warnings shared by every target. -ffp-contract=off keeps results identical
 # whatever the compiler fuses, so thread counts and builds agree to the last bit.
 # -fno-math-errno and -fno-trapping-math change no value: square roots need not set errno,
-# and selections between computed values may be vectorised (see sim/contact_law.hpp).
+# and selections between computed values may be vectorised (sim/contact_lanes.cpp).
 add_library(chainscope_options INTERFACE)
 target_compile_options(chainscope_options INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wno-unused-parameter -ffp-contract=off -fno-math-errno -fno-trapping-math)

@@ -6,6 +6,3 @@ target_compile_definitions(chainscope_sim PUBLIC CHAINSCOPE_VERSION="${PROJECT_V
 target_link_libraries(chainscope_sim
   PUBLIC chainscope_options Eigen3::Eigen tomlplusplus::tomlplusplus OpenMP::OpenMP_CXX fmt::fmt
   PRIVATE hdf5::hdf5)
-if(CHAINSCOPE_NATIVE)
-  target_compile_options(chainscope_sim PRIVATE -march=native)
-endif()

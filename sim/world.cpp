@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 
+#include "sim/contact_lanes.hpp"
 #include "sim/errors.hpp"
 
 namespace chainscope::sim {
@@ -153,7 +154,9 @@ double World::kick_range(std::int64_t begin, std::int64_t end) {
   const double* __restrict xr = g.x_ref.data();
   const double* __restrict yr = g.y_ref.data();
   double max_disp2 = 0.0;
-  const auto kick = [&](std::int64_t k) {
+#pragma omp simd reduction(max : max_disp2)
+  for (std::int64_t q = begin; q < end; ++q) {
+    const std::int64_t k = All ? q : list[q];
     vx[k] += h * fx[k] * im[k];
     vy[k] += h * fy[k] * im[k];
     om[k] += h * tq[k] * ii[k];
@@ -162,14 +165,6 @@ double World::kick_range(std::int64_t begin, std::int64_t end) {
     ang[k] += dt * om[k];
     const double dx = x[k] - xr[k], dy = y[k] - yr[k];
     max_disp2 = std::max(max_disp2, dx * dx + dy * dy);
-  };
-  // Vector lanes over all grains; over the awake list a scalar loop (gathers and scatters
-  // of a few hundred scattered grains cost more than they save).
-  if constexpr (All) {
-#pragma omp simd reduction(max : max_disp2)
-    for (std::int64_t k = begin; k < end; ++k) kick(k);
-  } else {
-    for (std::int64_t q = begin; q < end; ++q) kick(list[q]);
   }
   return max_disp2;
 }
@@ -352,19 +347,13 @@ void World::pair_range(std::int64_t begin, std::int64_t end, bool record, std::v
   double* __restrict pti = p.torque_i.data();
   double* __restrict ptj = p.torque_j.data();
   // Blocks of pairs in three passes: (1) the distance test, contact events, and the
-  // touching pairs' inputs gathered into contiguous lanes; (2) the contact law on the lanes,
-  // a loop without branches or indirection that the compiler vectorises (its square roots
-  // and division are most of the cost); (3) the results scattered to the pairs. Every
-  // pair gets the same operations, in the same order, as in one scalar loop.
-  constexpr int kBlock = 128;
-  alignas(64) double l_dx[kBlock], l_dy[kBlock], l_d2[kBlock], l_rs[kBlock], l_ra[kBlock], l_rb[kBlock];
-  alignas(64) double l_dvx[kBlock], l_dvy[kBlock], l_oma[kBlock], l_omb[kBlock], l_rstar[kBlock], l_mstar[kBlock];
-  alignas(64) double l_hx[kBlock], l_hy[kBlock], l_fx[kBlock], l_fy[kBlock], l_ti[kBlock], l_tj[kBlock];
-  alignas(64) double l_fn[kBlock], l_ft[kBlock], l_overlap[kBlock];
-  std::uint32_t l_pair[kBlock];
-  for (std::int64_t block = begin; block < end; block += kBlock) {
-    const std::int64_t block_end = std::min<std::int64_t>(end, block + kBlock);
-    int lanes = 0;
+  // touching pairs' inputs gathered into lanes; (2) the contact law on the lanes;
+  // (3) the results scattered to the pairs. Every pair gets the same operations, in the
+  // same order, as in one scalar loop.
+  ContactLanes& l = lanes_[static_cast<std::size_t>(omp_get_thread_num())];
+  for (std::int64_t block = begin; block < end; block += ContactLanes::kSize) {
+    const std::int64_t block_end = std::min<std::int64_t>(end, block + ContactLanes::kSize);
+    int c = 0;
     for (std::int64_t q = block; q < block_end; ++q) {
       const std::int64_t k = All ? q : list[q];
       const std::uint32_t a = pi[k], b = pj[k];
@@ -389,72 +378,42 @@ void World::pair_range(std::int64_t begin, std::int64_t end, bool record, std::v
         count_contact(b, 1);
         touching[k] = 1;
       }
-      l_pair[lanes] = static_cast<std::uint32_t>(k);
-      l_dx[lanes] = dx;
-      l_dy[lanes] = dy;
-      l_d2[lanes] = d2;
-      l_rs[lanes] = rs;
-      l_ra[lanes] = rad[a];
-      l_rb[lanes] = rad[b];
-      l_dvx[lanes] = vx[a] - vx[b];
-      l_dvy[lanes] = vy[a] - vy[b];
-      l_oma[lanes] = om[a];
-      l_omb[lanes] = om[b];
-      l_rstar[lanes] = rstar[k];
-      l_mstar[lanes] = mstar[k];
-      l_hx[lanes] = history[k].x;
-      l_hy[lanes] = history[k].y;
-      ++lanes;
+      l.pair[c] = static_cast<std::uint32_t>(k);
+      l.dx[c] = dx;
+      l.dy[c] = dy;
+      l.d2[c] = d2;
+      l.r_sum[c] = rs;
+      l.ra[c] = rad[a];
+      l.rb[c] = rad[b];
+      l.dvx[c] = vx[a] - vx[b];
+      l.dvy[c] = vy[a] - vy[b];
+      l.om_a[c] = om[a];
+      l.om_b[c] = om[b];
+      l.r_star[c] = rstar[k];
+      l.m_star[c] = mstar[k];
+      l.hx[c] = history[k].x;
+      l.hy[c] = history[k].y;
+      ++c;
     }
-    const auto law_lanes = [&]<bool Tangential>() {
-#pragma omp simd
-      for (int c = 0; c < lanes; ++c) {
-        const double d = std::sqrt(l_d2[c]);
-        const double inv_d = 1.0 / d;
-        const double nx = l_dx[c] * inv_d, ny = l_dy[c] * inv_d;
-        const double overlap = l_rs[c] - d;
-        const double ca = l_ra[c] - 0.5 * overlap, cb = l_rb[c] - 0.5 * overlap;
-        ContactKinematics kin;
-        kin.overlap = overlap;
-        kin.nx = nx;
-        kin.ny = ny;
-        kin.approach_rate = l_dvx[c] * nx + l_dvy[c] * ny;
-        kin.slip_rate = -l_dvx[c] * ny + l_dvy[c] * nx + l_oma[c] * ca + l_omb[c] * cb;
-        kin.r_star = l_rstar[c];
-        kin.m_star = l_mstar[c];
-        ShearHistory hist{l_hx[c], l_hy[c]};
-        const ContactForce f = contact_force<Tangential>(law, kin, hist, history_dt);
-        l_hx[c] = hist.x;
-        l_hy[c] = hist.y;
-        l_fx[c] = -f.normal * nx - f.tangential * ny;
-        l_fy[c] = -f.normal * ny + f.tangential * nx;
-        l_ti[c] = ca * f.tangential;
-        l_tj[c] = cb * f.tangential;
-        l_fn[c] = f.normal;
-        l_ft[c] = f.tangential;
-        l_overlap[c] = overlap;
-      }
-    };
-    if (law.frictionless())
-      law_lanes.template operator()<false>();
-    else
-      law_lanes.template operator()<true>();
-    for (int c = 0; c < lanes; ++c) {
-      const std::uint32_t k = l_pair[c];
-      if (update_history) history[k] = {l_hx[c], l_hy[c]};
-      pfx[k] = l_fx[c];
-      pfy[k] = l_fy[c];
-      pti[k] = l_ti[c];
-      ptj[k] = l_tj[c];
+    if (c == 0) continue;
+    l.count = c;
+    contact_lanes(law, l, history_dt);
+    for (c = 0; c < l.count; ++c) {
+      const std::uint32_t k = l.pair[c];
+      if (update_history) history[k] = {l.hx[c], l.hy[c]};
+      pfx[k] = l.fx[c];
+      pfy[k] = l.fy[c];
+      pti[k] = l.torque_a[c];
+      ptj[k] = l.torque_b[c];
       if (record) {
-        p.normal_force[k] = static_cast<float>(std::max(0.0, l_fn[c]));
-        p.tangential_force[k] = static_cast<float>(-l_ft[c]);
+        p.normal_force[k] = static_cast<float>(std::max(0.0, l.fn[c]));
+        p.tangential_force[k] = static_cast<float>(-l.ft[c]);
       }
-      const double r_min = std::min(l_ra[c], l_rb[c]);
-      if (l_overlap[c] > max_overlap * r_min) {
+      const double r_min = std::min(l.ra[c], l.rb[c]);
+      if (l.overlap[c] > max_overlap * r_min) {
         const std::uint32_t a = pi[k], b = pj[k];
         note_blow_up(blow, fmt::format("overlap of grains {} and {} is {:.3g} of the smaller radius (limit run.max_overlap = {})",
-                                       a, b, l_overlap[c] / r_min, max_overlap),
+                                       a, b, l.overlap[c] / r_min, max_overlap),
                      a, b);
       }
     }
@@ -490,6 +449,7 @@ void World::reserve_thread_slots(int threads) {
     thread_blow_.resize(static_cast<std::size_t>(threads));
     thread_max_.resize(static_cast<std::size_t>(threads));
     thread_bad_.resize(static_cast<std::size_t>(threads));
+    lanes_.resize(static_cast<std::size_t>(threads));
   }
   for (int t = 0; t < threads; ++t) {
     thread_events_[static_cast<std::size_t>(t)].clear();

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "sim/basal_friction.hpp"
+#include "sim/contact_lanes.hpp"
 #include "sim/contact_law.hpp"
 #include "sim/frame.hpp"
 #include "sim/grain_file.hpp"
@@ -195,6 +196,7 @@ class World {
   std::vector<BlowUp> thread_blow_;
   std::vector<double> thread_max_;       // largest grain displacement^2 of each thread's range
   std::vector<std::int64_t> thread_bad_;  // lowest non-finite grain of each thread's range
+  std::vector<ContactLanes> lanes_;        // the pair loop's contact lanes, one block per thread
   std::vector<ContactEvent> boundary_events_;
   BlowUp boundary_blow_;
   // How the grain loops (kick and finish: the same ranges, so each core keeps its grains
