@@ -173,19 +173,12 @@ template <bool All>
 double World::kick_drift() {
   const std::int64_t n = All ? static_cast<std::int64_t>(grains_.size()) : static_cast<std::int64_t>(awake_.size());
   const int threads = thread_count(n);
-  WorkSplit& split = split_[kGrainSplit];
-  split.start(threads);
+  reserve_thread_slots(threads);
+  split_loop(split_[kGrainSplit], threads, n, [&](int tid, std::int64_t begin, std::int64_t end) {
+    thread_max_[static_cast<std::size_t>(tid)] = kick_range<All>(begin, end);
+  });
   double max_disp2 = 0.0;
-#pragma omp parallel num_threads(threads) reduction(max : max_disp2)
-  {
-    const int tid = omp_get_thread_num();
-    const double start = omp_get_wtime();
-    std::int64_t begin, end;
-    split.range(tid, n, begin, end);
-    max_disp2 = std::max(max_disp2, kick_range<All>(begin, end));
-    split.record(tid, omp_get_wtime() - start);
-  }
-  split.finish();
+  for (int t = 0; t < threads; ++t) max_disp2 = std::max(max_disp2, thread_max_[static_cast<std::size_t>(t)]);
   // Sleeping free spinners turn on: the same update as an awake held grain with no torque.
   if (!All)
     for (const std::uint32_t k : spinners_)
@@ -425,22 +418,32 @@ void World::pair_forces(bool record) {
   const std::int64_t m = pair_count<All>();
   const int threads = thread_count(m);
   reserve_thread_slots(threads);
-  WorkSplit& split = split_[kPairSplit];
+  // Contiguous ranges in thread order: concatenating the per-thread event lists gives the
+  // serial order for any thread count and any split.
+  split_loop(split_[kPairSplit], threads, m, [&](int tid, std::int64_t begin, std::int64_t end) {
+    const auto t = static_cast<std::size_t>(tid);
+    pair_range<All>(begin, end, record, thread_events_[t], thread_blow_[t]);
+  });
+  gather_pair_output(threads);
+}
+
+template <class Body>
+void World::split_loop(WorkSplit& split, int threads, std::int64_t n, Body&& body) {
+  if (threads == 1) {
+    body(0, 0, n);
+    return;
+  }
   split.start(threads);
 #pragma omp parallel num_threads(threads)
   {
     const int tid = omp_get_thread_num();
     const double start = omp_get_wtime();
-    // Contiguous ranges in thread order: concatenating the per-thread event lists gives
-    // the serial order for any thread count and any split.
     std::int64_t begin, end;
-    split.range(tid, m, begin, end);
-    pair_range<All>(begin, end, record, thread_events_[static_cast<std::size_t>(tid)],
-                    thread_blow_[static_cast<std::size_t>(tid)]);
+    split.range(tid, n, begin, end);
+    body(tid, begin, end);
     split.record(tid, omp_get_wtime() - start);
   }
   split.finish();
-  gather_pair_output(threads);
 }
 
 void World::reserve_thread_slots(int threads) {
@@ -449,6 +452,7 @@ void World::reserve_thread_slots(int threads) {
     thread_blow_.resize(static_cast<std::size_t>(threads));
     thread_max_.resize(static_cast<std::size_t>(threads));
     thread_bad_.resize(static_cast<std::size_t>(threads));
+    thread_woke_.resize(static_cast<std::size_t>(threads));
     lanes_.resize(static_cast<std::size_t>(threads));
   }
   for (int t = 0; t < threads; ++t) {
@@ -668,21 +672,18 @@ std::int64_t World::finish_range(std::int64_t begin, std::int64_t end, double h,
 template <bool All>
 void World::finish_step(double h) {
   const std::int64_t n = All ? static_cast<std::int64_t>(grains_.size()) : static_cast<std::int64_t>(active_.size());
-  std::int64_t bad = std::numeric_limits<std::int64_t>::max();
-  std::int64_t woke = 0;
   const int threads = thread_count(n);
-  WorkSplit& split = split_[kGrainSplit];
-  split.start(threads);
-#pragma omp parallel num_threads(threads) reduction(min : bad) reduction(+ : woke)
-  {
-    const int tid = omp_get_thread_num();
-    const double start = omp_get_wtime();
-    std::int64_t begin, end;
-    split.range(tid, n, begin, end);
-    bad = std::min(bad, finish_range<All>(begin, end, h, woke));
-    split.record(tid, omp_get_wtime() - start);
+  reserve_thread_slots(threads);
+  split_loop(split_[kGrainSplit], threads, n, [&](int tid, std::int64_t begin, std::int64_t end) {
+    const auto t = static_cast<std::size_t>(tid);
+    thread_woke_[t] = 0;
+    thread_bad_[t] = finish_range<All>(begin, end, h, thread_woke_[t]);
+  });
+  std::int64_t bad = std::numeric_limits<std::int64_t>::max(), woke = 0;
+  for (int t = 0; t < threads; ++t) {
+    bad = std::min(bad, thread_bad_[static_cast<std::size_t>(t)]);
+    woke += thread_woke_[static_cast<std::size_t>(t)];
   }
-  split.finish();
   after_finish(bad, woke);
 }
 

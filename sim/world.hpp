@@ -129,6 +129,12 @@ class World {
   // Per-thread output slots for `threads` threads, emptied; and their gathering in thread
   // order (the serial order), pair events before boundary events.
   void reserve_thread_slots(int threads);
+  // Runs body(thread, begin, end) over items [0, n): one contiguous range per thread (cut by
+  // `split`, in thread order) in a parallel region, or the whole range directly on this
+  // thread when threads = 1 (an OpenMP region costs about 1.3 us here even with one thread,
+  // against a sleeping step of 30-50 us).
+  template <class Body>
+  void split_loop(WorkSplit& split, int threads, std::int64_t n, Body&& body);
   void gather_pair_output(int threads);
   void gather_boundary_output();
   // One contact more or less for a grain (atomic: pairs of one grain may be on two threads).
@@ -196,6 +202,7 @@ class World {
   std::vector<BlowUp> thread_blow_;
   std::vector<double> thread_max_;       // largest grain displacement^2 of each thread's range
   std::vector<std::int64_t> thread_bad_;  // lowest non-finite grain of each thread's range
+  std::vector<std::int64_t> thread_woke_;  // sleepers woken in each thread's finish range
   std::vector<ContactLanes> lanes_;        // the pair loop's contact lanes, one block per thread
   std::vector<ContactEvent> boundary_events_;
   BlowUp boundary_blow_;
