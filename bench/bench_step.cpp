@@ -2,12 +2,20 @@
 // base-case packing (about 7,900 grains at phi = 0.76, dt = 3.2e-6 s). BM_Step integrates
 // every grain (sleeping off: the "full integration" of the bars); BM_StepSleeping
 // is the same with the default skips, after the packing has fallen asleep, so it measures
-// what a resting region costs. Reports ns per grain-step. The packing is generated once and cached next to
+// what a resting region costs. BM_StepThreads measures the two-thread speed-up of BM_Step
+// on one world that alternates blocks of steps on 1 and 2 threads, so that the machine's
+// drift (on a shared VM the cores' speeds move minute to minute) hits both counts alike;
+// it reports the medians over blocks and their ratio. BM_StreamThreads is the machine's
+// ceiling for that ratio: a loop with no dependence between threads and no barrier inside
+// a block (y += c x over two arrays) streaming as many bytes as the step's world holds,
+// timed the same way. Reports ns per grain-step. The packing is generated once and cached next to
 // the binary (base_case_packing.csv) so profiling runs start at once.
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <vector>
 
 #include "sim/grain_file.hpp"
 #include "sim/packing.hpp"
@@ -53,9 +61,90 @@ void run_steps(benchmark::State& state, bool sleep) {
 }
 
 void BM_Step(benchmark::State& state) { run_steps(state, false); }
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t m = v.size() / 2;
+  return v.size() % 2 == 1 ? v[m] : 0.5 * (v[m - 1] + v[m]);
+}
+
+// One iteration: a block of steps on 1 thread, then the same number on 2 threads.
+void BM_StepThreads(benchmark::State& state) {
+  const int block = static_cast<int>(state.range(0));
+  sim::Scene scene;
+  scene.speed.sleep = false;
+  sim::World world(scene, base_case_grains(), 3.2e-6);
+  world.set_intruder_moving(true);
+  world.initialize();
+  const double grains = static_cast<double>(world.grains().size());
+  auto run_block = [&](int threads) {
+    omp_set_num_threads(threads);
+    const double start = omp_get_wtime();
+    for (int k = 0; k < block; ++k) {
+      world.step(false);
+      world.clear_events();
+    }
+    return 1e9 * (omp_get_wtime() - start) / (grains * block);
+  };
+  run_block(1);  // warm both paths and the learned split
+  run_block(2);
+  std::vector<double> one, two, ratio;
+  for (auto _ : state) {
+    one.push_back(run_block(1));
+    two.push_back(run_block(2));
+    ratio.push_back(one.back() / two.back());
+  }
+  state.counters["ns_1_thread"] = median(one);
+  state.counters["ns_2_threads"] = median(two);
+  state.counters["ratio_of_medians"] = median(one) / median(two);
+  state.counters["median_ratio"] = median(ratio);
+  state.counters["blocks"] = static_cast<double>(one.size());
+}
 void BM_StepSleeping(benchmark::State& state) { run_steps(state, true); }
 
 BENCHMARK(BM_Step)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMicrosecond)->MinTime(2.0);
+// One iteration: a block of passes on 1 thread, then the same on 2 threads, each thread
+// taking a contiguous half of both arrays.
+void BM_StreamThreads(benchmark::State& state) {
+  const int block = static_cast<int>(state.range(0));
+  sim::Scene scene;
+  const sim::World world(scene, base_case_grains(), 3.2e-6);
+  const std::size_t n = world.memory_bytes() / (2 * sizeof(double));
+  std::vector<double> x(n, 1.0), y(n, 1.0);
+  double* __restrict xs = x.data();
+  double* __restrict ys = y.data();
+  auto run_block = [&](int threads) {
+    const double start = omp_get_wtime();
+#pragma omp parallel num_threads(threads)
+    {
+      const auto t = static_cast<std::size_t>(omp_get_thread_num());
+      const std::size_t begin = n * t / static_cast<std::size_t>(threads);
+      const std::size_t end = n * (t + 1) / static_cast<std::size_t>(threads);
+      for (int k = 0; k < block; ++k) {
+#pragma omp simd
+        for (std::size_t q = begin; q < end; ++q) ys[q] += 1e-9 * xs[q];
+      }
+    }
+    return 1e6 * (omp_get_wtime() - start) / block;
+  };
+  run_block(1);
+  run_block(2);
+  std::vector<double> one, two, ratio;
+  for (auto _ : state) {
+    one.push_back(run_block(1));
+    two.push_back(run_block(2));
+    ratio.push_back(one.back() / two.back());
+  }
+  benchmark::DoNotOptimize(ys[n / 2]);
+  state.counters["MB"] = 2.0 * static_cast<double>(n * sizeof(double)) / 1e6;
+  state.counters["us_1_thread"] = median(one);
+  state.counters["us_2_threads"] = median(two);
+  state.counters["ratio_of_medians"] = median(one) / median(two);
+  state.counters["median_ratio"] = median(ratio);
+}
+
+BENCHMARK(BM_StepThreads)->Arg(200)->UseRealTime()->Unit(benchmark::kMillisecond)->MinTime(6.0);
+BENCHMARK(BM_StreamThreads)->Arg(200)->UseRealTime()->Unit(benchmark::kMillisecond)->MinTime(6.0);
 BENCHMARK(BM_StepSleeping)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMicrosecond)->MinTime(2.0);
 
 }  // namespace

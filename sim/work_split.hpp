@@ -22,7 +22,7 @@ class WorkSplit {
     serial_ = threads == 1;
     if (!serial_ && static_cast<int>(share_.size()) != threads) {
       share_.assign(static_cast<std::size_t>(threads), 1.0 / threads);
-      seconds_.assign(static_cast<std::size_t>(threads), 0.0);
+      seconds_.assign(static_cast<std::size_t>(threads), Seconds{});
       speed_.assign(static_cast<std::size_t>(threads), 0.0);
     }
   }
@@ -43,7 +43,7 @@ class WorkSplit {
   }
   // Thread t took this long for its range (called by each thread in the region).
   void record(int t, double seconds) {
-    if (!serial_) seconds_[static_cast<std::size_t>(t)] = seconds;
+    if (!serial_) seconds_[static_cast<std::size_t>(t)].value = seconds;
   }
   // After the region: move the shares a step towards equal times. Shares never fall below
   // a tenth of an equal share, so a thread that was stalled once gets work again.
@@ -52,8 +52,8 @@ class WorkSplit {
     if (serial_ || nt < 2) return;
     double total = 0.0;
     for (std::size_t t = 0; t < nt; ++t) {
-      if (!(seconds_[t] > 0.0)) return;  // a thread without a timing: keep the split
-      speed_[t] = share_[t] / seconds_[t];
+      if (!(seconds_[t].value > 0.0)) return;  // a thread without a timing: keep the split
+      speed_[t] = share_[t] / seconds_[t].value;
       total += speed_[t];
     }
     double sum = 0.0;
@@ -82,7 +82,13 @@ class WorkSplit {
 
  private:
   static constexpr double kRate = 0.05;  // the split follows a change of speed within ~20 calls
-  std::vector<double> share_, seconds_, speed_;
+  // Each thread writes its timing on a cache line of its own (a line written by two cores
+  // in turn crosses between them every time).
+  struct alignas(64) Seconds {
+    double value = 0.0;
+  };
+  std::vector<double> share_, speed_;
+  std::vector<Seconds> seconds_;
   bool serial_ = false;
 };
 

@@ -9,6 +9,7 @@
 
 #include "sim/contact_lanes.hpp"
 #include "sim/errors.hpp"
+#include "sim/spin_barrier.hpp"
 
 namespace chainscope::sim {
 
@@ -175,10 +176,10 @@ double World::kick_drift() {
   const int threads = thread_count(n);
   reserve_thread_slots(threads);
   split_loop(split_[kGrainSplit], threads, n, [&](int tid, std::int64_t begin, std::int64_t end) {
-    thread_max_[static_cast<std::size_t>(tid)] = kick_range<All>(begin, end);
+    slots_[static_cast<std::size_t>(tid)].max_disp2 = kick_range<All>(begin, end);
   });
   double max_disp2 = 0.0;
-  for (int t = 0; t < threads; ++t) max_disp2 = std::max(max_disp2, thread_max_[static_cast<std::size_t>(t)]);
+  for (int t = 0; t < threads; ++t) max_disp2 = std::max(max_disp2, slots_[static_cast<std::size_t>(t)].max_disp2);
   // Sleeping free spinners turn on: the same update as an awake held grain with no torque.
   if (!All)
     for (const std::uint32_t k : spinners_)
@@ -223,6 +224,7 @@ void World::step_in_one_region(bool record) {
   // Set by thread 0 before the first barrier, read by all after it (the build changes
   // what needs_rebuild reads, so no thread may ask it once a build may have started).
   bool rebuild_anyway = false;
+  SpinBarrier barrier(threads);
 #pragma omp parallel num_threads(threads)
   {
     const int tid = omp_get_thread_num();
@@ -230,7 +232,7 @@ void World::step_in_one_region(bool record) {
     double start = omp_get_wtime();
     std::int64_t begin, end;
     grain_split.range(tid, n, begin, end);
-    thread_max_[t] = kick_range<true>(begin, end);
+    slots_[t].max_disp2 = kick_range<true>(begin, end);
     const double kick_seconds = omp_get_wtime() - start;
     if (tid == 0) {
       awake_grain_steps_ += n;
@@ -239,9 +241,9 @@ void World::step_in_one_region(bool record) {
       // The first build, the intruder's motion, or rebuilds every step.
       rebuild_anyway = !speed_.skin_rebuild || neighbours_.needs_rebuild(grains_, intruder_, 0.0);
     }
-#pragma omp barrier
+    barrier.wait();
     double max_disp2 = 0.0;
-    for (int s = 0; s < threads; ++s) max_disp2 = std::max(max_disp2, thread_max_[static_cast<std::size_t>(s)]);
+    for (int s = 0; s < threads; ++s) max_disp2 = std::max(max_disp2, slots_[static_cast<std::size_t>(s)].max_disp2);
     if (rebuild_anyway || neighbours_.moved_too_far(max_disp2)) {
 #pragma omp single
       {
@@ -255,12 +257,12 @@ void World::step_in_one_region(bool record) {
     if (tid == 0) boundary_forces(record, boundary_events_, boundary_blow_);
     std::int64_t pb, pe;
     pair_split.range(tid, pair_count<true>(), pb, pe);
-    pair_range<true>(pb, pe, record, thread_events_[t], thread_blow_[t]);
+    pair_range<true>(pb, pe, record, slots_[t].events, slots_[t].blow);
     pair_split.record(tid, omp_get_wtime() - start);
-#pragma omp barrier
+    barrier.wait();
     start = omp_get_wtime();
     std::int64_t woke = 0;  // nobody sleeps here
-    thread_bad_[t] = finish_range<true>(begin, end, h, woke);
+    slots_[t].bad = finish_range<true>(begin, end, h, woke);
     grain_split.record(tid, kick_seconds + omp_get_wtime() - start);
   }
   grain_split.finish();
@@ -268,7 +270,7 @@ void World::step_in_one_region(bool record) {
   gather_pair_output(threads);
   gather_boundary_output();
   std::int64_t bad = std::numeric_limits<std::int64_t>::max();
-  for (int s = 0; s < threads; ++s) bad = std::min(bad, thread_bad_[static_cast<std::size_t>(s)]);
+  for (int s = 0; s < threads; ++s) bad = std::min(bad, slots_[static_cast<std::size_t>(s)].bad);
   after_finish(bad, 0);
 }
 
@@ -422,7 +424,7 @@ void World::pair_forces(bool record) {
   // serial order for any thread count and any split.
   split_loop(split_[kPairSplit], threads, m, [&](int tid, std::int64_t begin, std::int64_t end) {
     const auto t = static_cast<std::size_t>(tid);
-    pair_range<All>(begin, end, record, thread_events_[t], thread_blow_[t]);
+    pair_range<All>(begin, end, record, slots_[t].events, slots_[t].blow);
   });
   gather_pair_output(threads);
 }
@@ -447,17 +449,13 @@ void World::split_loop(WorkSplit& split, int threads, std::int64_t n, Body&& bod
 }
 
 void World::reserve_thread_slots(int threads) {
-  if (thread_events_.size() < static_cast<std::size_t>(threads)) {
-    thread_events_.resize(static_cast<std::size_t>(threads));
-    thread_blow_.resize(static_cast<std::size_t>(threads));
-    thread_max_.resize(static_cast<std::size_t>(threads));
-    thread_bad_.resize(static_cast<std::size_t>(threads));
-    thread_woke_.resize(static_cast<std::size_t>(threads));
+  if (slots_.size() < static_cast<std::size_t>(threads)) {
+    slots_.resize(static_cast<std::size_t>(threads));
     lanes_.resize(static_cast<std::size_t>(threads));
   }
   for (int t = 0; t < threads; ++t) {
-    thread_events_[static_cast<std::size_t>(t)].clear();
-    thread_blow_[static_cast<std::size_t>(t)].detected = false;
+    slots_[static_cast<std::size_t>(t)].events.clear();
+    slots_[static_cast<std::size_t>(t)].blow.detected = false;
   }
 }
 
@@ -468,9 +466,9 @@ void World::gather_boundary_output() {
 
 void World::gather_pair_output(int threads) {
   for (int t = 0; t < threads; ++t) {
-    const auto& e = thread_events_[static_cast<std::size_t>(t)];
+    const auto& e = slots_[static_cast<std::size_t>(t)].events;
     events_.insert(events_.end(), e.begin(), e.end());
-    const BlowUp& b = thread_blow_[static_cast<std::size_t>(t)];
+    const BlowUp& b = slots_[static_cast<std::size_t>(t)].blow;
     if (b.detected) note_blow_up(blow_up_, b.what, b.body, b.other);
   }
 }
@@ -676,13 +674,13 @@ void World::finish_step(double h) {
   reserve_thread_slots(threads);
   split_loop(split_[kGrainSplit], threads, n, [&](int tid, std::int64_t begin, std::int64_t end) {
     const auto t = static_cast<std::size_t>(tid);
-    thread_woke_[t] = 0;
-    thread_bad_[t] = finish_range<All>(begin, end, h, thread_woke_[t]);
+    slots_[t].woke = 0;
+    slots_[t].bad = finish_range<All>(begin, end, h, slots_[t].woke);
   });
   std::int64_t bad = std::numeric_limits<std::int64_t>::max(), woke = 0;
   for (int t = 0; t < threads; ++t) {
-    bad = std::min(bad, thread_bad_[static_cast<std::size_t>(t)]);
-    woke += thread_woke_[static_cast<std::size_t>(t)];
+    bad = std::min(bad, slots_[static_cast<std::size_t>(t)].bad);
+    woke += slots_[static_cast<std::size_t>(t)].woke;
   }
   after_finish(bad, woke);
 }

@@ -5,6 +5,7 @@
 #pragma once
 #include <omp.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -159,8 +160,12 @@ class World {
   // gather is skipped (exact: every force slot of a pair that does not touch is zero).
   void count_contacts();
   bool all_awake() const { return awake_.size() == grains_.size(); }
-  // Threads for a loop of n items: one below parallel_min().
-  static int thread_count(std::int64_t n) { return n >= parallel_min_ ? omp_get_max_threads() : 1; }
+  // Threads for a loop of n items: one below parallel_min(). Every parallel loop gives each
+  // of `threads` threads its range, so the team must have exactly that many: with OpenMP's
+  // dynamic adjustment on (OMP_DYNAMIC=true) it could get fewer, and the loops run serially.
+  static int thread_count(std::int64_t n) {
+    return n >= parallel_min_ && !omp_get_dynamic() ? std::min(omp_get_max_threads(), omp_get_thread_limit()) : 1;
+  }
 
   double dt_;
   std::int64_t step_ = 0;
@@ -198,12 +203,17 @@ class World {
   bool update_history_ = true;
   double drag_x_ = 0.0, drag_y_ = 0.0;
   std::vector<ContactEvent> events_;
-  std::vector<std::vector<ContactEvent>> thread_events_;
-  std::vector<BlowUp> thread_blow_;
-  std::vector<double> thread_max_;       // largest grain displacement^2 of each thread's range
-  std::vector<std::int64_t> thread_bad_;  // lowest non-finite grain of each thread's range
-  std::vector<std::int64_t> thread_woke_;  // sleepers woken in each thread's finish range
-  std::vector<ContactLanes> lanes_;        // the pair loop's contact lanes, one block per thread
+  // What each thread of a parallel loop reports, on cache lines of its own: a line that
+  // two cores write in turn crosses between them each time (about 0.23 us on this VM).
+  struct alignas(64) ThreadSlot {
+    std::vector<ContactEvent> events;  // the pair loop's events, in pair order
+    BlowUp blow;
+    double max_disp2 = 0.0;  // largest grain displacement^2 of the thread's kick range
+    std::int64_t bad = 0;    // lowest non-finite grain of the thread's finish range
+    std::int64_t woke = 0;   // sleepers woken in the thread's finish range
+  };
+  std::vector<ThreadSlot> slots_;
+  std::vector<ContactLanes> lanes_;  // the pair loop's contact lanes, one block per thread
   std::vector<ContactEvent> boundary_events_;
   BlowUp boundary_blow_;
   // How the grain loops (kick and finish: the same ranges, so each core keeps its grains
