@@ -149,7 +149,6 @@ void summarise_ensemble(const std::filesystem::path& path, const std::string& ma
 }
 
 void run(const BenchOptions& o) {
-  if (o.first_seed != 1 && o.seeds == 0) throw sim::InputError("--first-seed needs --seeds N (an ensemble)");
   BenchPlan plan = o.seeds > 0 ? bench_ensemble_plan(o.quick, o.seeds, o.first_seed) : bench_plan(o.quick);
   // Keys set here apply to every run (a key a variant sets itself is overridden too: the
   // later --set wins, as on the command line of simulate). Every variant's scene is checked
@@ -159,6 +158,10 @@ void run(const BenchOptions& o) {
     sim::load_scene_string(plan.scene_toml, "bench scene", {}, v.overrides);
   }
   const std::string machine = o.machine.empty() ? host_name() : o.machine;
+  // The name becomes part of a file name and of every CSV row.
+  if (machine.empty() || machine.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789._-") !=
+                             std::string::npos || machine.front() == '.')
+    throw sim::InputError(fmt::format("--machine '{}': use letters, digits, '.', '_' and '-' (not starting with '.')", machine));
   const std::filesystem::path out =
       o.output.empty() ? std::filesystem::path("bench") / "results" /
                              (machine + (o.quick ? "-quick" : "") + (o.seeds > 0 ? "-ensemble" : "") + ".csv")
@@ -208,14 +211,15 @@ void add_bench_command(CLI::App& app) {
   cmd->add_option("--work-dir", opts->work_dir, "Folder for the runs' files (default: a new temporary folder)");
   cmd->add_flag("--keep", opts->keep, "Keep the run files and reports of every variant");
   cmd->add_option("--set", opts->sets, "KEY=VALUE on top of every run's scene (e.g. speed.sleep_speed=5e-5); repeatable");
-  cmd->add_option("--seeds", opts->seeds,
+  auto* seeds = cmd->add_option("--seeds", opts->seeds,
                   "Ensemble: the reference and the default skips from each of N packings (grains.seed 1..N), paired; "
                   "reports the mean differences and their standard errors against the accuracy bars")
       ->check(CLI::Range(2, 1000));
   cmd->add_option("--first-seed", opts->first_seed,
                   "First packing of the ensemble (grains.seed K..K+N-1), to run disjoint ranges at once and combine them "
                   "(bench/combine_ensembles.py)")
-      ->check(CLI::Range(1, 1000000));
+      ->check(CLI::Range(1, 1000000))
+      ->needs(seeds);
   cmd->callback([opts] { run(*opts); });
 }
 

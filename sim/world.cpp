@@ -213,7 +213,7 @@ void World::step(bool record) {
 void World::step_in_one_region(bool record) {
   const auto n = static_cast<std::int64_t>(grains_.size());
   const int threads = thread_count(n);
-  reserve_thread_slots(threads);
+  clear_pair_output(threads);
   boundary_events_.clear();
   boundary_blow_.detected = false;
   WorkSplit& grain_split = split_[kGrainSplit];
@@ -419,7 +419,7 @@ template <bool All>
 void World::pair_forces(bool record) {
   const std::int64_t m = pair_count<All>();
   const int threads = thread_count(m);
-  reserve_thread_slots(threads);
+  clear_pair_output(threads);
   // Contiguous ranges in thread order: concatenating the per-thread event lists gives the
   // serial order for any thread count and any split.
   split_loop(split_[kPairSplit], threads, m, [&](int tid, std::int64_t begin, std::int64_t end) {
@@ -453,6 +453,10 @@ void World::reserve_thread_slots(int threads) {
     slots_.resize(static_cast<std::size_t>(threads));
     lanes_.resize(static_cast<std::size_t>(threads));
   }
+}
+
+void World::clear_pair_output(int threads) {
+  reserve_thread_slots(threads);
   for (int t = 0; t < threads; ++t) {
     slots_[static_cast<std::size_t>(t)].events.clear();
     slots_[static_cast<std::size_t>(t)].blow.detected = false;
@@ -940,6 +944,8 @@ std::size_t World::memory_bytes() const {
   total += (awake_.capacity() + active_.capacity() + active_pairs_.capacity() + active_boundary_.capacity()) *
                sizeof(std::uint32_t) + mark_.capacity() + in_awake_.capacity() + in_active_.capacity() + in_active_pair_.capacity() +
            spinners_.capacity() * sizeof(std::uint32_t);
+  total += slots_.capacity() * sizeof(ThreadSlot) + lanes_.capacity() * sizeof(ContactLanes);
+  for (const ThreadSlot& t : slots_) total += t.events.capacity() * sizeof(ContactEvent);
   return total + neighbours_.memory_bytes();
 }
 

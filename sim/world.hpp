@@ -127,9 +127,11 @@ class World {
   void finish(double half_dt);
   void after_finish(std::int64_t bad, std::int64_t woke);
   void step_in_one_region(bool record);
-  // Per-thread output slots for `threads` threads, emptied; and their gathering in thread
-  // order (the serial order), pair events before boundary events.
+  // Per-thread slots for `threads` threads; the same with the pair loop's outputs emptied;
+  // and their gathering in thread order (the serial order), pair events before boundary
+  // events.
   void reserve_thread_slots(int threads);
+  void clear_pair_output(int threads);
   // Runs body(thread, begin, end) over items [0, n): one contiguous range per thread (cut by
   // `split`, in thread order) in a parallel region, or the whole range directly on this
   // thread when threads = 1 (an OpenMP region costs about 1.3 us here even with one thread,

@@ -43,7 +43,10 @@ TEST(BenchCli, BadSetOrSeedsFailsBeforeAnythingIsWritten) {
                {"--quick --set run.dt=-1", "run.dt"},
                {"--quick --set nonsense", "KEY=VALUE"},
                {"--quick --seeds 1", "--seeds"},
-               {"--quick --first-seed 3", "--first-seed"}};
+               {"--quick --first-seed 3", "--first-seed"},
+               {"--quick --first-seed 1", "--first-seed"},
+               {"--quick --machine ../elsewhere", "--machine"},
+               {"--quick --machine .hidden", "--machine"}};
   for (const auto& c : cases) {
     const Outcome o = run_bench(dir, c.args);
     EXPECT_EQ(o.exit_code, 1) << c.args << ": " << o.err;
