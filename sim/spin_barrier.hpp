@@ -1,9 +1,10 @@
 // A barrier for the threads of one OpenMP team that waits by spinning on one cache line.
 // The step of a world with every grain awake passes two barriers inside one parallel
-// region. Measured on the 2-core VM this project is benchmarked on, libgomp's barrier
-// costs 1.6-2.2 us for two threads (it moves several cache lines between the cores, and a
-// line takes about 0.23 us to cross there), this one about 0.4 us; at 35-40 us a step on
-// two threads, that is the difference between a 1.4x and a 1.6x speed-up (docs/performance.md).
+// region. Measured on the 2-core VM this project is benchmarked on: libgomp's barrier makes
+// a futex system call every time, even for a team of one, and costs 1.2 us for one thread
+// and 1.5-2.2 us for two; this one costs 0.3-0.6 us for two (a cache line takes about
+// 0.23 us to cross between the cores there). In a two-thread step of 40-70 us that was a
+// few percent (docs/performance.md, section 6).
 //
 // It spins with the CPU's pause hint for about 20 us (the waits of a step are a few us),
 // then yields the core on every further check, so a team with more threads than free cores
