@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include "sim/grain_file.hpp"
@@ -62,87 +63,86 @@ void run_steps(benchmark::State& state, bool sleep) {
 
 void BM_Step(benchmark::State& state) { run_steps(state, false); }
 
+void BM_StepSleeping(benchmark::State& state) { run_steps(state, true); }
+
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   const std::size_t m = v.size() / 2;
   return v.size() % 2 == 1 ? v[m] : 0.5 * (v[m - 1] + v[m]);
 }
 
+// Runs block(threads) on 1 and 2 threads in turn, once per iteration (after one warm-up
+// pair), and reports the medians over the iterations (counter names end in `unit`), the
+// ratio of the medians and the median of the per-iteration ratios.
+template <class Block>
+void alternate_thread_counts(benchmark::State& state, const std::string& unit, Block&& block) {
+  block(1);
+  block(2);
+  std::vector<double> one, two, ratio;
+  for (auto _ : state) {
+    one.push_back(block(1));
+    two.push_back(block(2));
+    ratio.push_back(one.back() / two.back());
+  }
+  state.counters[unit + "_1_thread"] = median(one);
+  state.counters[unit + "_2_threads"] = median(two);
+  state.counters["ratio_of_medians"] = median(one) / median(two);
+  state.counters["median_ratio"] = median(ratio);
+  state.counters["blocks"] = static_cast<double>(one.size());
+}
+
 // One iteration: a block of steps on 1 thread, then the same number on 2 threads.
 void BM_StepThreads(benchmark::State& state) {
-  const int block = static_cast<int>(state.range(0));
+  const int steps = static_cast<int>(state.range(0));
   sim::Scene scene;
   scene.speed.sleep = false;
   sim::World world(scene, base_case_grains(), 3.2e-6);
   world.set_intruder_moving(true);
   world.initialize();
   const double grains = static_cast<double>(world.grains().size());
-  auto run_block = [&](int threads) {
+  alternate_thread_counts(state, "ns", [&](int threads) {
     omp_set_num_threads(threads);
     const double start = omp_get_wtime();
-    for (int k = 0; k < block; ++k) {
+    for (int k = 0; k < steps; ++k) {
       world.step(false);
       world.clear_events();
     }
-    return 1e9 * (omp_get_wtime() - start) / (grains * block);
-  };
-  run_block(1);  // warm both paths and the learned split
-  run_block(2);
-  std::vector<double> one, two, ratio;
-  for (auto _ : state) {
-    one.push_back(run_block(1));
-    two.push_back(run_block(2));
-    ratio.push_back(one.back() / two.back());
-  }
-  state.counters["ns_1_thread"] = median(one);
-  state.counters["ns_2_threads"] = median(two);
-  state.counters["ratio_of_medians"] = median(one) / median(two);
-  state.counters["median_ratio"] = median(ratio);
-  state.counters["blocks"] = static_cast<double>(one.size());
+    return 1e9 * (omp_get_wtime() - start) / (grains * steps);
+  });
 }
-void BM_StepSleeping(benchmark::State& state) { run_steps(state, true); }
 
-BENCHMARK(BM_Step)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMicrosecond)->MinTime(2.0);
 // One iteration: a block of passes on 1 thread, then the same on 2 threads, each thread
-// taking a contiguous half of both arrays.
+// taking a contiguous half of both arrays. The arrays hold as many bytes as the world of
+// BM_StepThreads after its first force evaluation.
 void BM_StreamThreads(benchmark::State& state) {
-  const int block = static_cast<int>(state.range(0));
+  const int passes = static_cast<int>(state.range(0));
   sim::Scene scene;
-  const sim::World world(scene, base_case_grains(), 3.2e-6);
+  scene.speed.sleep = false;
+  sim::World world(scene, base_case_grains(), 3.2e-6);
+  world.initialize();
   const std::size_t n = world.memory_bytes() / (2 * sizeof(double));
   std::vector<double> x(n, 1.0), y(n, 1.0);
-  double* __restrict xs = x.data();
+  const double* __restrict xs = x.data();
   double* __restrict ys = y.data();
-  auto run_block = [&](int threads) {
+  alternate_thread_counts(state, "us", [&](int threads) {
     const double start = omp_get_wtime();
 #pragma omp parallel num_threads(threads)
     {
       const auto t = static_cast<std::size_t>(omp_get_thread_num());
       const std::size_t begin = n * t / static_cast<std::size_t>(threads);
       const std::size_t end = n * (t + 1) / static_cast<std::size_t>(threads);
-      for (int k = 0; k < block; ++k) {
+      for (int k = 0; k < passes; ++k) {
 #pragma omp simd
         for (std::size_t q = begin; q < end; ++q) ys[q] += 1e-9 * xs[q];
       }
     }
-    return 1e6 * (omp_get_wtime() - start) / block;
-  };
-  run_block(1);
-  run_block(2);
-  std::vector<double> one, two, ratio;
-  for (auto _ : state) {
-    one.push_back(run_block(1));
-    two.push_back(run_block(2));
-    ratio.push_back(one.back() / two.back());
-  }
+    return 1e6 * (omp_get_wtime() - start) / passes;
+  });
   benchmark::DoNotOptimize(ys[n / 2]);
   state.counters["MB"] = 2.0 * static_cast<double>(n * sizeof(double)) / 1e6;
-  state.counters["us_1_thread"] = median(one);
-  state.counters["us_2_threads"] = median(two);
-  state.counters["ratio_of_medians"] = median(one) / median(two);
-  state.counters["median_ratio"] = median(ratio);
 }
 
+BENCHMARK(BM_Step)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMicrosecond)->MinTime(2.0);
 BENCHMARK(BM_StepThreads)->Arg(200)->UseRealTime()->Unit(benchmark::kMillisecond)->MinTime(6.0);
 BENCHMARK(BM_StreamThreads)->Arg(200)->UseRealTime()->Unit(benchmark::kMillisecond)->MinTime(6.0);
 BENCHMARK(BM_StepSleeping)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMicrosecond)->MinTime(2.0);
