@@ -38,13 +38,19 @@ const std::vector<sim::GrainInit>& base_case_grains() {
   return grains;
 }
 
-void run_steps(benchmark::State& state, bool sleep) {
-  omp_set_num_threads(static_cast<int>(state.range(0)));
+// The base-case packing at the study's dt, intruder moving, forces evaluated once.
+sim::World base_case_world(bool sleep) {
   sim::Scene scene;
   scene.speed.sleep = sleep;
   sim::World world(scene, base_case_grains(), 3.2e-6);
   world.set_intruder_moving(true);
   world.initialize();
+  return world;
+}
+
+void run_steps(benchmark::State& state, bool sleep) {
+  omp_set_num_threads(static_cast<int>(state.range(0)));
+  sim::World world = base_case_world(sleep);
   if (sleep)
     for (int k = 0; k < 2000; ++k) world.step(false);  // past the sleep delay
   for (auto _ : state) {
@@ -94,11 +100,7 @@ void alternate_thread_counts(benchmark::State& state, const std::string& unit, B
 // One iteration: a block of steps on 1 thread, then the same number on 2 threads.
 void BM_StepThreads(benchmark::State& state) {
   const int steps = static_cast<int>(state.range(0));
-  sim::Scene scene;
-  scene.speed.sleep = false;
-  sim::World world(scene, base_case_grains(), 3.2e-6);
-  world.set_intruder_moving(true);
-  world.initialize();
+  sim::World world = base_case_world(false);
   const double grains = static_cast<double>(world.grains().size());
   alternate_thread_counts(state, "ns", [&](int threads) {
     omp_set_num_threads(threads);
@@ -116,11 +118,7 @@ void BM_StepThreads(benchmark::State& state) {
 // BM_StepThreads after its first force evaluation.
 void BM_StreamThreads(benchmark::State& state) {
   const int passes = static_cast<int>(state.range(0));
-  sim::Scene scene;
-  scene.speed.sleep = false;
-  sim::World world(scene, base_case_grains(), 3.2e-6);
-  world.initialize();
-  const std::size_t n = world.memory_bytes() / (2 * sizeof(double));
+  const std::size_t n = base_case_world(false).memory_bytes() / (2 * sizeof(double));
   std::vector<double> x(n, 1.0), y(n, 1.0);
   const double* __restrict xs = x.data();
   double* __restrict ys = y.data();

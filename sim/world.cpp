@@ -178,8 +178,7 @@ double World::kick_drift() {
   split_loop(split_[kGrainSplit], threads, n, [&](int tid, std::int64_t begin, std::int64_t end) {
     slots_[static_cast<std::size_t>(tid)].max_disp2 = kick_range<All>(begin, end);
   });
-  double max_disp2 = 0.0;
-  for (int t = 0; t < threads; ++t) max_disp2 = std::max(max_disp2, slots_[static_cast<std::size_t>(t)].max_disp2);
+  const double max_disp2 = largest_displacement2(threads);
   // Sleeping free spinners turn on: the same update as an awake held grain with no torque.
   if (!All)
     for (const std::uint32_t k : spinners_)
@@ -242,9 +241,7 @@ void World::step_in_one_region(bool record) {
       rebuild_anyway = !speed_.skin_rebuild || neighbours_.needs_rebuild(grains_, intruder_, 0.0);
     }
     barrier.wait();
-    double max_disp2 = 0.0;
-    for (int s = 0; s < threads; ++s) max_disp2 = std::max(max_disp2, slots_[static_cast<std::size_t>(s)].max_disp2);
-    if (rebuild_anyway || neighbours_.moved_too_far(max_disp2)) {
+    if (rebuild_anyway || neighbours_.moved_too_far(largest_displacement2(threads))) {
 #pragma omp single
       {
         neighbours_.build(grains_, walls_, intruder_);
@@ -269,9 +266,7 @@ void World::step_in_one_region(bool record) {
   pair_split.finish();
   gather_pair_output(threads);
   gather_boundary_output();
-  std::int64_t bad = std::numeric_limits<std::int64_t>::max();
-  for (int s = 0; s < threads; ++s) bad = std::min(bad, slots_[static_cast<std::size_t>(s)].bad);
-  after_finish(bad, 0);
+  after_finish(lowest_non_finite(threads), 0);
 }
 
 void World::compute_forces(bool record) {
@@ -461,6 +456,18 @@ void World::clear_pair_output(int threads) {
     slots_[static_cast<std::size_t>(t)].events.clear();
     slots_[static_cast<std::size_t>(t)].blow.detected = false;
   }
+}
+
+double World::largest_displacement2(int threads) const {
+  double max_disp2 = 0.0;
+  for (int t = 0; t < threads; ++t) max_disp2 = std::max(max_disp2, slots_[static_cast<std::size_t>(t)].max_disp2);
+  return max_disp2;
+}
+
+std::int64_t World::lowest_non_finite(int threads) const {
+  std::int64_t bad = std::numeric_limits<std::int64_t>::max();
+  for (int t = 0; t < threads; ++t) bad = std::min(bad, slots_[static_cast<std::size_t>(t)].bad);
+  return bad;
 }
 
 void World::gather_boundary_output() {
@@ -681,12 +688,9 @@ void World::finish_step(double h) {
     slots_[t].woke = 0;
     slots_[t].bad = finish_range<All>(begin, end, h, slots_[t].woke);
   });
-  std::int64_t bad = std::numeric_limits<std::int64_t>::max(), woke = 0;
-  for (int t = 0; t < threads; ++t) {
-    bad = std::min(bad, slots_[static_cast<std::size_t>(t)].bad);
-    woke += slots_[static_cast<std::size_t>(t)].woke;
-  }
-  after_finish(bad, woke);
+  std::int64_t woke = 0;
+  for (int t = 0; t < threads; ++t) woke += slots_[static_cast<std::size_t>(t)].woke;
+  after_finish(lowest_non_finite(threads), woke);
 }
 
 void World::after_finish(std::int64_t bad, std::int64_t woke) {

@@ -132,6 +132,10 @@ class World {
   // events.
   void reserve_thread_slots(int threads);
   void clear_pair_output(int threads);
+  // Over the first `threads` slots: the largest grain displacement^2 of the kick, and the
+  // lowest non-finite grain of the finish (the largest int64 if none).
+  double largest_displacement2(int threads) const;
+  std::int64_t lowest_non_finite(int threads) const;
   // Runs body(thread, begin, end) over items [0, n): one contiguous range per thread (cut by
   // `split`, in thread order) in a parallel region, or the whole range directly on this
   // thread when threads = 1 (an OpenMP region costs about 1.3 us here even with one thread,
