@@ -33,8 +33,11 @@ def main(argv):
     except OSError as e:
         sys.exit(f"front_snapshot.py: cannot read {run} as a run file: {e}")
     with f:
-        if "frames/position" not in f or "bodies/kind" not in f:
-            sys.exit(f"front_snapshot.py: {run} is not a chainscope run file (no /frames/position or /bodies/kind)")
+        needed = ["bodies/kind", "bodies/radius", "frames/position", "frames/velocity", "frames/angular_velocity",
+                  "frames/time"]
+        missing = [d for d in needed if d not in f]
+        if missing:
+            sys.exit(f"front_snapshot.py: {run} is not a chainscope run file (no /{', /'.join(missing)})")
         frames = f["frames/position"].shape[0]
         if not 0 <= frame < frames:
             sys.exit(f"front_snapshot.py: FRAME = {frame} is outside the run's frames 0..{frames - 1}")
@@ -46,10 +49,19 @@ def main(argv):
         time = f["frames/time"][frame]
     grains = [k for k in range(len(kind)) if kind[k] == 0]
     intruders = [k for k in range(len(kind)) if kind[k] != 0]
-    with open(out, "x") as o:
-        o.write("x,y,r,vx,vy,omega\n")
-        for k in grains:
-            o.write(f"{pos[k][0]:.9g},{pos[k][1]:.9g},{radius[k]:.9g},{vel[k][0]:.9g},{vel[k][1]:.9g},{omega[k]:.9g}\n")
+    lines = ["x,y,r,vx,vy,omega\n"]
+    for k in grains:
+        lines.append(f"{pos[k][0]:.9g},{pos[k][1]:.9g},{radius[k]:.9g},{vel[k][0]:.9g},{vel[k][1]:.9g},{omega[k]:.9g}\n")
+    try:
+        o = open(out, "x")
+    except OSError as e:
+        sys.exit(f"front_snapshot.py: cannot create {out}: {e.strerror}")
+    try:
+        with o:
+            o.writelines(lines)
+    except OSError as e:
+        os.remove(out)  # ours, created above: leave no partial file
+        sys.exit(f"front_snapshot.py: writing {out} failed ({e.strerror}); nothing written")
     print(f"{len(grains)} grains of frame {frame} (t = {time:.6g} s) written to {out}")
     sets = [f"--set grains.file={os.path.abspath(out)}"]
     if intruders:
