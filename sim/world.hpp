@@ -112,14 +112,19 @@ class World {
   double kick_drift();
   template <bool All>
   void pair_range(std::int64_t begin, std::int64_t end, bool record, std::vector<ContactEvent>& events, BlowUp& blow);
+  // The pair loop over the threads it is worth; returns their number (slots to gather).
   template <bool All>
-  void pair_forces(bool record);
+  int pair_forces(bool record);
   template <bool All>
   std::int64_t pair_count() const {
     return All ? static_cast<std::int64_t>(neighbours_.pairs().size()) : static_cast<std::int64_t>(active_pairs_.size());
   }
   void compute_forces(bool record);
-  void boundary_forces(bool record, std::vector<ContactEvent>& events, BlowUp& blow);
+  // Boundary pairs [begin, end) of their loop (all when the world is all awake, else the
+  // active list); events and blow-ups go to the calling thread's slot. The drag on the
+  // intruder is summed afterwards, in pair order, so it does not depend on the split.
+  void boundary_range(std::size_t begin, std::size_t end, bool record, std::vector<ContactEvent>& events, BlowUp& blow);
+  void sum_drag();
   template <bool All>
   std::int64_t finish_range(std::int64_t begin, std::int64_t end, double half_dt, std::int64_t& woke);
   template <bool All>
@@ -127,9 +132,9 @@ class World {
   void finish(double half_dt);
   void after_finish(std::int64_t bad, std::int64_t woke);
   void step_in_one_region(bool record);
-  // Per-thread slots for `threads` threads; the same with the pair loop's outputs emptied;
-  // and their gathering in thread order (the serial order), pair events before boundary
-  // events.
+  // Per-thread slots for `threads` threads; the same with the pair and boundary loops'
+  // outputs emptied; and their gathering in thread order (the serial order), every pair
+  // event before every boundary event. Returns where the boundary events start in events_.
   void reserve_thread_slots(int threads);
   void clear_pair_output(int threads);
   // Over the first `threads` slots: the largest grain displacement^2 of the kick, and the
@@ -142,8 +147,7 @@ class World {
   // against a sleeping step of 30-50 us).
   template <class Body>
   void split_loop(WorkSplit& split, int threads, std::int64_t n, Body&& body);
-  void gather_pair_output(int threads);
-  void gather_boundary_output();
+  std::size_t gather_pair_output(int threads);
   // One contact more or less for a grain (atomic: pairs of one grain may be on two threads).
   void count_contact(std::uint32_t grain, int change) {
     std::uint32_t& c = contacts_[grain];
@@ -214,14 +218,14 @@ class World {
   struct alignas(64) ThreadSlot {
     std::vector<ContactEvent> events;  // the pair loop's events, in pair order
     BlowUp blow;
+    std::vector<ContactEvent> boundary_events;  // the boundary loop's, in pair order
+    BlowUp boundary_blow;
     double max_disp2 = 0.0;  // largest grain displacement^2 of the thread's kick range
     std::int64_t bad = 0;    // lowest non-finite grain of the thread's finish range
     std::int64_t woke = 0;   // sleepers woken in the thread's finish range
   };
   std::vector<ThreadSlot> slots_;
   std::vector<ContactLanes> lanes_;  // the pair loop's contact lanes, one block per thread
-  std::vector<ContactEvent> boundary_events_;
-  BlowUp boundary_blow_;
   // How the grain loops (kick and finish: the same ranges, so each core keeps its grains
   // in its cache) and the pair loop are split among threads, following their speed.
   enum { kGrainSplit, kPairSplit };
