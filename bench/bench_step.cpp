@@ -3,6 +3,7 @@
 // every grain (sleeping off: the "full integration" of the bars); BM_StepSleeping
 // is the same with the default skips, after the packing has fallen asleep, so it measures
 // what a resting region costs. BM_StepThreads measures the two-thread speed-up of BM_Step
+// (/200/0) and of the same steps as the simulator takes them, a block at a time (/200/1),
 // on one world that alternates blocks of steps on 1 and 2 threads, so that the machine's
 // drift (on a shared VM the cores' speeds move minute to minute) hits both counts alike;
 // it reports the medians over blocks and their ratio. BM_StreamThreads is the machine's
@@ -97,17 +98,25 @@ void alternate_thread_counts(benchmark::State& state, const std::string& unit, B
   state.counters["blocks"] = static_cast<double>(one.size());
 }
 
-// One iteration: a block of steps on 1 thread, then the same number on 2 threads.
+// One iteration: a block of steps on 1 thread, then the same number on 2 threads; the
+// second argument 1 steps the block in one World::advance() call, as `chainscope simulate`
+// does between frames (one parallel region for the block), 0 calls World::step() per step.
 void BM_StepThreads(benchmark::State& state) {
   const int steps = static_cast<int>(state.range(0));
+  const bool advance = state.range(1) != 0;
   sim::World world = base_case_world(false);
   const double grains = static_cast<double>(world.grains().size());
   alternate_thread_counts(state, "ns", [&](int threads) {
     omp_set_num_threads(threads);
     const double start = omp_get_wtime();
-    for (int k = 0; k < steps; ++k) {
-      world.step(false);
+    if (advance) {
+      world.advance(steps, false);
       world.clear_events();
+    } else {
+      for (int k = 0; k < steps; ++k) {
+        world.step(false);
+        world.clear_events();
+      }
     }
     return 1e9 * (omp_get_wtime() - start) / (grains * steps);
   });
@@ -141,7 +150,7 @@ void BM_StreamThreads(benchmark::State& state) {
 }
 
 BENCHMARK(BM_Step)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMicrosecond)->MinTime(2.0);
-BENCHMARK(BM_StepThreads)->Arg(200)->UseRealTime()->Unit(benchmark::kMillisecond)->MinTime(6.0);
+BENCHMARK(BM_StepThreads)->Args({200, 0})->Args({200, 1})->UseRealTime()->Unit(benchmark::kMillisecond)->MinTime(6.0);
 BENCHMARK(BM_StreamThreads)->Arg(200)->UseRealTime()->Unit(benchmark::kMillisecond)->MinTime(6.0);
 BENCHMARK(BM_StepSleeping)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMicrosecond)->MinTime(2.0);
 

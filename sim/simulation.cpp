@@ -175,35 +175,46 @@ RunSummary Simulation::run(EventSink& sink, const ProgressFn& progress) {
   const std::int64_t awake0 = w.awake_grain_steps(), wakes0 = w.wake_count();
   std::size_t idle_contacts = 0;
   const auto t0 = Clock::now();
-  for (std::int64_t s = 1; s <= total_steps_; ++s) {
-    const bool frame_due = s % frame_every_ == 0;
-    // speed.frame_skip = false: record and build a frame on every step (for comparison).
-    w.step(frame_due || !scene_.speed.frame_skip);
-    if (!frame_due && !scene_.speed.frame_skip) {
-      const Frame unused = w.make_frame(frame_index);
-      idle_contacts += unused.contacts.size();
+  // Steps go to the world in blocks that end at the next due frame or after kBlock steps
+  // (every step when speed.frame_skip = false: each is recorded and builds a frame); then
+  // each step's events, drag and progress are handed on in order, as if stepped one by one.
+  constexpr std::int64_t kBlock = 1024;
+  std::int64_t s = 1;
+  while (s <= total_steps_) {
+    const std::int64_t next_frame = (s + frame_every_ - 1) / frame_every_ * frame_every_;
+    const std::int64_t last = scene_.speed.frame_skip ? std::min({total_steps_, next_frame, s + kBlock - 1}) : s;
+    const bool frame_due = last % frame_every_ == 0;
+    const std::int64_t done = w.advance(last - s + 1, frame_due || !scene_.speed.frame_skip);
+    std::size_t first_event = 0;
+    for (std::int64_t k = 0; k < done; ++k, ++s) {
+      const World::StepRecord& r = w.step_records()[static_cast<std::size_t>(k)];
+      if (k + 1 == done && w.blow_up().detected) fail_blow_up();
+      if (!frame_due && !scene_.speed.frame_skip) {
+        const Frame unused = w.make_frame(frame_index);
+        idle_contacts += unused.contacts.size();
+      }
+      for (std::size_t e = first_event; e < r.events_end; ++e) bus.publish(w.events()[e]);
+      first_event = r.events_end;
+      acc_x += r.drag_x;
+      acc_y += r.drag_y;
+      acc_max = std::max(acc_max, std::hypot(r.drag_x, r.drag_y));
+      ++acc_n;
+      if (s % drag_every_ == 0) {
+        DragSample d;
+        d.time = r.time;
+        d.force[0] = acc_x / acc_n;
+        d.force[1] = acc_y / acc_n;
+        d.force_max = acc_max;
+        drag_sum += std::hypot(d.force[0], d.force[1]);
+        ++drag_n;
+        bus.on(DragSampled{d});
+        acc_x = acc_y = acc_max = 0.0;
+        acc_n = 0;
+      }
+      if (s % frame_every_ == 0) emit_frame();
+      pacer.tick("running", r.time, t_end, s, total_steps_);
     }
-    if (w.blow_up().detected) fail_blow_up();
-    for (const ContactEvent& e : w.events()) bus.publish(e);
     w.clear_events();
-    acc_x += w.drag_x();
-    acc_y += w.drag_y();
-    acc_max = std::max(acc_max, std::hypot(w.drag_x(), w.drag_y()));
-    ++acc_n;
-    if (s % drag_every_ == 0) {
-      DragSample d;
-      d.time = w.time();
-      d.force[0] = acc_x / acc_n;
-      d.force[1] = acc_y / acc_n;
-      d.force_max = acc_max;
-      drag_sum += std::hypot(d.force[0], d.force[1]);
-      ++drag_n;
-      bus.on(DragSampled{d});
-      acc_x = acc_y = acc_max = 0.0;
-      acc_n = 0;
-    }
-    if (frame_due) emit_frame();
-    pacer.tick("running", w.time(), t_end, s, total_steps_);
   }
   sum.wall_seconds = seconds_since(t0);
   sum.steps = total_steps_;

@@ -187,88 +187,139 @@ double World::kick_drift() {
 }
 
 void World::step(bool record) {
-  if (lists_dirty_) build_active_lists();
-  const bool check_sleep = speed_.sleep && (step_ + 1) % sleep_check_every_ == 0;
-  // A sleep decision freezes pairs with the forces of this step: record them.
-  record = record || check_sleep;
-  if (all_awake() && thread_count(static_cast<std::int64_t>(grains_.size())) > 1) {
-    step_in_one_region(record);
-  } else {
-    const double max_disp2 = all_awake() ? kick_drift<true>() : kick_drift<false>();
-    awake_grain_steps_ += static_cast<std::int64_t>(awake_.size());
-    ++step_;
-    update_intruder();
-    if (!speed_.skin_rebuild || neighbours_.needs_rebuild(grains_, intruder_, max_disp2)) {
-      neighbours_.build(grains_, walls_, intruder_);
-      count_contacts();
-      build_active_lists();
-    }
-    compute_forces(record);
-    finish(0.5 * dt_);
-  }
-  if (check_sleep) fall_asleep();
+  step_records_.clear();
+  advance(1, record);
 }
 
-void World::step_in_one_region(bool record) {
+std::int64_t World::advance(std::int64_t steps, bool record_last) {
+  step_records_.clear();
+  const auto n = static_cast<std::int64_t>(grains_.size());
+  // Only a blow-up detected in this call stops it (step() steps on regardless).
+  const bool had_blow_up = blow_up_.detected;
+  const auto stopped = [&] { return blow_up_.detected && !had_blow_up; };
+  std::int64_t done = 0;
+  while (done < steps && !stopped()) {
+    if (lists_dirty_) build_active_lists();
+    // Steps up to and including the next sleep check go in one block.
+    std::int64_t block = steps - done;
+    if (speed_.sleep) block = std::min(block, sleep_check_every_ - step_ % sleep_check_every_);
+    const bool check_sleep = speed_.sleep && (step_ + block) % sleep_check_every_ == 0;
+    // A sleep decision freezes pairs with the forces of this step: record them.
+    const bool record = (record_last && done + block == steps) || check_sleep;
+    if (all_awake() && thread_count(n) > 1) {
+      done += steps_in_one_region(block, record, had_blow_up);
+    } else {
+      for (std::int64_t k = 0; k < block && !stopped(); ++k, ++done) {
+        step_apart(record && k + 1 == block);
+        step_records_.push_back({time(), drag_x_, drag_y_, events_.size()});
+      }
+    }
+    if (check_sleep && !stopped()) fall_asleep();
+  }
+  return done;
+}
+
+void World::step_apart(bool record) {
+  if (lists_dirty_) build_active_lists();
+  const double max_disp2 = all_awake() ? kick_drift<true>() : kick_drift<false>();
+  awake_grain_steps_ += static_cast<std::int64_t>(awake_.size());
+  ++step_;
+  update_intruder();
+  if (!speed_.skin_rebuild || neighbours_.needs_rebuild(grains_, intruder_, max_disp2)) {
+    neighbours_.build(grains_, walls_, intruder_);
+    count_contacts();
+    build_active_lists();
+  }
+  compute_forces(record);
+  finish(0.5 * dt_);
+}
+
+std::int64_t World::steps_in_one_region(std::int64_t steps, bool record_last, bool had_blow_up) {
   const auto n = static_cast<std::int64_t>(grains_.size());
   const int threads = thread_count(n);
-  clear_pair_output(threads);
+  reserve_thread_slots(threads);
   WorkSplit& grain_split = split_[kGrainSplit];
   WorkSplit& pair_split = split_[kPairSplit];
   grain_split.start(threads);
   pair_split.start(threads);
   const double h = 0.5 * dt_;
-  // Set by thread 0 before the first barrier, read by all after it (the build changes
-  // what needs_rebuild reads, so no thread may ask it once a build may have started).
-  bool rebuild_anyway = false;
+  // Written by thread 0 only before barrier B (rebuild_anyway) or before barrier A
+  // (stop: a blow-up in the pairs), read by every thread after it.
+  bool rebuild_anyway = false, stop = false;
+  std::int64_t done = 0;
   SpinBarrier barrier(threads);
 #pragma omp parallel num_threads(threads)
   {
     const int tid = omp_get_thread_num();
     const auto t = static_cast<std::size_t>(tid);
-    double start = omp_get_wtime();
-    std::int64_t begin, end;
-    grain_split.range(tid, n, begin, end);
-    slots_[t].max_disp2 = kick_range<true>(begin, end);
-    const double kick_seconds = omp_get_wtime() - start;
-    if (tid == 0) {
-      awake_grain_steps_ += n;
-      ++step_;
-      update_intruder();
-      // The first build, the intruder's motion, or rebuilds every step.
-      rebuild_anyway = !speed_.skin_rebuild || neighbours_.needs_rebuild(grains_, intruder_, 0.0);
-    }
-    barrier.wait();
-    if (rebuild_anyway || neighbours_.moved_too_far(largest_displacement2(threads))) {
-#pragma omp single
-      {
-        neighbours_.build(grains_, walls_, intruder_);
-        count_contacts();
-        build_active_lists();
+    ThreadSlot& slot = slots_[t];
+    for (std::int64_t s = 0; s < steps; ++s) {
+      if (s > 0) {
+        // Barrier A: the last step is finished everywhere. Every thread reaches the same
+        // verdict on stopping from the same slots.
+        barrier.wait();
+        if (stop || (!had_blow_up && lowest_non_finite(threads) != std::numeric_limits<std::int64_t>::max())) break;
       }
+      const bool record = record_last && s + 1 == steps;
+      double start = omp_get_wtime();
+      std::int64_t begin, end;
+      grain_split.range(tid, n, begin, end);
+      slot.max_disp2 = kick_range<true>(begin, end);
+      const double kick_seconds = omp_get_wtime() - start;
+      if (tid == 0) {
+        awake_grain_steps_ += n;
+        ++step_;
+        update_intruder();
+        // The first build, the intruder's motion, or rebuilds every step.
+        rebuild_anyway = !speed_.skin_rebuild || neighbours_.needs_rebuild(grains_, intruder_, 0.0);
+      }
+      // Barrier B: every kick is done, so is the bookkeeping of the step.
+      barrier.wait();
+      // The timings of the last step are in, and nobody reads the grain split before A.
+      if (tid == 0 && s > 0) grain_split.finish();
+      if (rebuild_anyway || neighbours_.moved_too_far(largest_displacement2(threads))) {
+#pragma omp single
+        {
+          neighbours_.build(grains_, walls_, intruder_);
+          count_contacts();
+          build_active_lists();
+        }
+      }
+      // Pairs, then the boundary pairs of the thread's own grains. (Done on one thread, the
+      // boundary pairs made it read, in every step, the lines the other thread writes in its
+      // kick: that thread's kick took 1.3x longer, measured.)
+      start = omp_get_wtime();
+      slot.events.clear();
+      slot.blow.detected = false;
+      slot.boundary_events.clear();
+      slot.boundary_blow.detected = false;
+      std::int64_t pb, pe;
+      pair_split.range(tid, pair_count<true>(), pb, pe);
+      pair_range<true>(pb, pe, record, slot.events, slot.blow);
+      const std::vector<std::uint32_t>& own = neighbours_.boundary().grain_begin;
+      boundary_range(own[static_cast<std::size_t>(begin)], own[static_cast<std::size_t>(end)], record,
+                     slot.boundary_events, slot.boundary_blow);
+      pair_split.record(tid, omp_get_wtime() - start);
+      // Barrier C: every force is known.
+      barrier.wait();
+      if (tid == 0) {
+        // Nobody reads the pair split or the slots' pair output before barrier B.
+        pair_split.finish();
+        gather_pair_output(threads);
+        sum_drag();
+        step_records_.push_back({time(), drag_x_, drag_y_, events_.size()});
+        stop = blow_up_.detected && !had_blow_up;
+        ++done;
+      }
+      start = omp_get_wtime();
+      std::int64_t woke = 0;  // nobody sleeps here
+      slot.bad = finish_range<true>(begin, end, h, woke);
+      grain_split.record(tid, kick_seconds + omp_get_wtime() - start);
     }
-    // Pairs, then the boundary pairs of the thread's own grains. (Done on one thread, the
-    // boundary pairs made it read, in every step, the lines the other thread writes in its
-    // kick: that thread's kick took 1.3x longer, measured.)
-    start = omp_get_wtime();
-    std::int64_t pb, pe;
-    pair_split.range(tid, pair_count<true>(), pb, pe);
-    pair_range<true>(pb, pe, record, slots_[t].events, slots_[t].blow);
-    const std::vector<std::uint32_t>& own = neighbours_.boundary().grain_begin;
-    boundary_range(own[static_cast<std::size_t>(begin)], own[static_cast<std::size_t>(end)], record,
-                   slots_[t].boundary_events, slots_[t].boundary_blow);
-    pair_split.record(tid, omp_get_wtime() - start);
-    barrier.wait();
-    start = omp_get_wtime();
-    std::int64_t woke = 0;  // nobody sleeps here
-    slots_[t].bad = finish_range<true>(begin, end, h, woke);
-    grain_split.record(tid, kick_seconds + omp_get_wtime() - start);
   }
   grain_split.finish();
-  pair_split.finish();
-  gather_pair_output(threads);
-  sum_drag();
   after_finish(lowest_non_finite(threads), 0);
+  return done;
 }
 
 void World::compute_forces(bool record) {

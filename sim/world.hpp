@@ -48,6 +48,19 @@ class World {
   void initialize(bool record = true);
   // One velocity-Verlet step. `record`: keep per-contact forces for make_frame().
   void step(bool record);
+  // `steps` velocity-Verlet steps, the last one recorded when `record_last`; stops after a
+  // step that detects a blow-up (a first one: a world that had one steps on). Returns the steps done; step_records() holds one entry per
+  // step done. The same results as as many calls of step(); an all-awake world on several
+  // threads runs every step up to the next sleep check in one parallel region.
+  std::int64_t advance(std::int64_t steps, bool record_last);
+  // What a step of the last advance() (or step()) left: its time, the drag on the
+  // intruder, and where its events end in events().
+  struct StepRecord {
+    double time;
+    double drag_x, drag_y;
+    std::size_t events_end;
+  };
+  const std::vector<StepRecord>& step_records() const { return step_records_; }
 
   double time() const { return static_cast<double>(step_) * dt_; }
   std::int64_t step_index() const { return step_; }
@@ -104,8 +117,8 @@ class World {
   void update_intruder();
   // The step in pieces. Each `*_range` does items [begin, end) of its loop (all grains or
   // pairs when All, else the index lists of what is awake) and is called by one thread;
-  // the wrappers run one parallel region per loop; step_in_one_region runs the whole step
-  // of an all-awake world in a single region (two barriers instead of three regions).
+  // the wrappers run one parallel region per loop; steps_in_one_region runs whole steps
+  // of an all-awake world in a single region (three barriers a step instead of three regions).
   template <bool All>
   double kick_range(std::int64_t begin, std::int64_t end);
   template <bool All>
@@ -131,7 +144,12 @@ class World {
   void finish_step(double half_dt);
   void finish(double half_dt);
   void after_finish(std::int64_t bad, std::int64_t woke);
-  void step_in_one_region(bool record);
+  // One step with a parallel region per loop (any world).
+  void step_apart(bool record);
+  // Steps of an all-awake world on several threads, in one parallel region with three
+  // spinning barriers a step; returns the steps done (fewer after a blow-up, unless the
+  // world had one before).
+  std::int64_t steps_in_one_region(std::int64_t steps, bool record_last, bool had_blow_up);
   // Per-thread slots for `threads` threads; the same with the pair and boundary loops'
   // outputs emptied; and their gathering in thread order (the serial order), every pair
   // event before every boundary event. Returns where the boundary events start in events_.
@@ -213,6 +231,7 @@ class World {
   bool update_history_ = true;
   double drag_x_ = 0.0, drag_y_ = 0.0;
   std::vector<ContactEvent> events_;
+  std::vector<StepRecord> step_records_;
   // What each thread of a parallel loop reports, on cache lines of its own: a line that
   // two cores write in turn crosses between them each time (about 0.23 us on this VM).
   struct alignas(64) ThreadSlot {
