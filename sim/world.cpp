@@ -243,29 +243,25 @@ std::int64_t World::steps_in_one_region(std::int64_t steps, bool record_last, bo
   grain_split.start(threads);
   pair_split.start(threads);
   const double h = 0.5 * dt_;
-  // Written by thread 0 only before barrier B (rebuild_anyway) or before barrier A
-  // (stop: a blow-up in the pairs), read by every thread after it.
-  bool rebuild_anyway = false, stop = false;
+  // Written by thread 0 before barrier B, read by every thread after it.
+  bool rebuild_anyway = false;
   std::int64_t done = 0;
   SpinBarrier barrier(threads);
+  // A step: [kick, bookkeeping] B [pairs] C [finish, next kick]. The finish and the next
+  // kick of a thread take the same grains, and no thread reads another's grains between C
+  // and B, so the step needs only two barriers.
 #pragma omp parallel num_threads(threads)
   {
     const int tid = omp_get_thread_num();
     const auto t = static_cast<std::size_t>(tid);
     ThreadSlot& slot = slots_[t];
+    std::int64_t begin, end;
+    double start = omp_get_wtime();
+    grain_split.range(tid, n, begin, end);
+    slot.max_disp2 = kick_range<true>(begin, end);
+    grain_split.record(tid, omp_get_wtime() - start);
     for (std::int64_t s = 0; s < steps; ++s) {
-      if (s > 0) {
-        // Barrier A: the last step is finished everywhere. Every thread reaches the same
-        // verdict on stopping from the same slots.
-        barrier.wait();
-        if (stop || (!had_blow_up && lowest_non_finite(threads) != std::numeric_limits<std::int64_t>::max())) break;
-      }
       const bool record = record_last && s + 1 == steps;
-      double start = omp_get_wtime();
-      std::int64_t begin, end;
-      grain_split.range(tid, n, begin, end);
-      slot.max_disp2 = kick_range<true>(begin, end);
-      const double kick_seconds = omp_get_wtime() - start;
       if (tid == 0) {
         awake_grain_steps_ += n;
         ++step_;
@@ -275,8 +271,18 @@ std::int64_t World::steps_in_one_region(std::int64_t steps, bool record_last, bo
       }
       // Barrier B: every kick is done, so is the bookkeeping of the step.
       barrier.wait();
-      // The timings of the last step are in, and nobody reads the grain split before A.
-      if (tid == 0 && s > 0) grain_split.finish();
+      if (s > 0 && !had_blow_up && lowest_non_finite(threads) != std::numeric_limits<std::int64_t>::max()) {
+        // The last finish left a non-finite grain: that step is the last one. This step's
+        // first half kick has run by now; only its count is taken back.
+        if (tid == 0) {
+          awake_grain_steps_ -= n;
+          --step_;
+          update_intruder();
+        }
+        break;
+      }
+      // Every thread has recorded its finish and kick, and nobody reads the split before C.
+      if (tid == 0) grain_split.finish();
       if (rebuild_anyway || neighbours_.moved_too_far(largest_displacement2(threads))) {
 #pragma omp single
         {
@@ -300,21 +306,28 @@ std::int64_t World::steps_in_one_region(std::int64_t steps, bool record_last, bo
       boundary_range(own[static_cast<std::size_t>(begin)], own[static_cast<std::size_t>(end)], record,
                      slot.boundary_events, slot.boundary_blow);
       pair_split.record(tid, omp_get_wtime() - start);
-      // Barrier C: every force is known.
+      // Barrier C: every force is known. Every thread reaches the same verdict on a blow-up
+      // in the pairs from the same slots: this step is then finished and the last one.
       barrier.wait();
+      bool blew = false;
+      for (int q = 0; q < threads; ++q)
+        blew = blew || slots_[static_cast<std::size_t>(q)].blow.detected || slots_[static_cast<std::size_t>(q)].boundary_blow.detected;
+      blew = blew && !had_blow_up;
       if (tid == 0) {
-        // Nobody reads the pair split or the slots' pair output before barrier B.
+        // Nobody reads the pair split or the slots' pair output before B.
         pair_split.finish();
         gather_pair_output(threads);
         sum_drag();
         step_records_.push_back({time(), drag_x_, drag_y_, events_.size()});
-        stop = blow_up_.detected && !had_blow_up;
         ++done;
       }
       start = omp_get_wtime();
+      grain_split.range(tid, n, begin, end);
       std::int64_t woke = 0;  // nobody sleeps here
       slot.bad = finish_range<true>(begin, end, h, woke);
-      grain_split.record(tid, kick_seconds + omp_get_wtime() - start);
+      if (blew) break;
+      if (s + 1 < steps) slot.max_disp2 = kick_range<true>(begin, end);
+      grain_split.record(tid, omp_get_wtime() - start);
     }
   }
   grain_split.finish();

@@ -49,7 +49,9 @@ class World {
   // One velocity-Verlet step. `record`: keep per-contact forces for make_frame().
   void step(bool record);
   // `steps` velocity-Verlet steps, the last one recorded when `record_last`; stops after a
-  // step that detects a blow-up (a first one: a world that had one steps on). Returns the steps done; step_records() holds one entry per
+  // step that detects a blow-up (a first one: a world that had one steps on). After a
+  // non-finite grain on several threads, the grains have also taken the first half kick of
+  // the next step (step_index() and time() are those of the step that blew up). Returns the steps done; step_records() holds one entry per
   // step done. The same results as as many calls of step(); an all-awake world on several
   // threads runs every step up to the next sleep check in one parallel region.
   std::int64_t advance(std::int64_t steps, bool record_last);
@@ -118,7 +120,7 @@ class World {
   // The step in pieces. Each `*_range` does items [begin, end) of its loop (all grains or
   // pairs when All, else the index lists of what is awake) and is called by one thread;
   // the wrappers run one parallel region per loop; steps_in_one_region runs whole steps
-  // of an all-awake world in a single region (three barriers a step instead of three regions).
+  // of an all-awake world in a single region (two barriers a step instead of three regions).
   template <bool All>
   double kick_range(std::int64_t begin, std::int64_t end);
   template <bool All>
@@ -146,7 +148,7 @@ class World {
   void after_finish(std::int64_t bad, std::int64_t woke);
   // One step with a parallel region per loop (any world).
   void step_apart(bool record);
-  // Steps of an all-awake world on several threads, in one parallel region with three
+  // Steps of an all-awake world on several threads, in one parallel region with two
   // spinning barriers a step; returns the steps done (fewer after a blow-up, unless the
   // world had one before).
   std::int64_t steps_in_one_region(std::int64_t steps, bool record_last, bool had_blow_up);

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <random>
 #include <tuple>
 
@@ -204,4 +205,122 @@ TEST(Invariants, ThreadCountDoesNotChangeResultsWhileGrainsSleepAndWake) {
     EXPECT_EQ(e1[k].body_a, e2[k].body_a);
     EXPECT_EQ(e1[k].body_b, e2[k].body_b);
   }
+}
+
+// World::advance (what `chainscope simulate` calls between frames: one parallel region for
+// all the steps of an all-awake world) gives the steps of step() called one by one, to the
+// last bit, with each step's drag and events in its record.
+TEST(Invariants, AdvanceGivesTheStepsOfStepOneByOne) {
+  const std::int64_t parallel_min = sim::World::parallel_min();
+  sim::World::set_parallel_min(64);
+  sim::Scene s = isolated_scene(0.4);
+  s.basal.scale = 1.0;
+  s.intruder.enabled = true;
+  s.intruder.start = {-0.02, 0.0};
+  s.intruder.end = {0.02, 0.0};
+  s.intruder.speed = 0.05;
+  const auto gas = random_gas(3000, 0.2, 0.05, 3);
+  struct Run {
+    std::vector<sim::Frame> frames;
+    std::vector<sim::ContactEvent> events;
+    std::vector<sim::World::StepRecord> records;
+  };
+  const auto stepped = [&](int threads, bool advance) {
+    omp_set_num_threads(threads);
+    sim::World w(s, gas, 3.2e-6);
+    w.set_intruder_moving(true);
+    w.initialize();
+    Run r;
+    for (int block = 0; block < 6; ++block) {
+      if (advance) {
+        EXPECT_EQ(w.advance(500, true), 500);
+        for (auto rec : w.step_records()) {
+          rec.events_end += r.events.size();
+          r.records.push_back(rec);
+        }
+        r.events.insert(r.events.end(), w.events().begin(), w.events().end());
+        w.clear_events();
+      } else {
+        for (int k = 1; k <= 500; ++k) {
+          w.step(k == 500);
+          r.events.insert(r.events.end(), w.events().begin(), w.events().end());
+          w.clear_events();
+          r.records.push_back({w.time(), w.drag_x(), w.drag_y(), r.events.size()});
+        }
+      }
+      r.frames.push_back(w.make_frame(r.frames.size()));
+    }
+    return r;
+  };
+  const int before = omp_get_max_threads();
+  const Run one = stepped(1, false), two = stepped(2, true), two_one_by_one = stepped(2, false);
+  omp_set_num_threads(before);
+  sim::World::set_parallel_min(parallel_min);
+  for (const Run* r : {&two, &two_one_by_one}) {
+    ASSERT_EQ(one.frames.size(), r->frames.size());
+    for (std::size_t k = 0; k < one.frames.size(); ++k) {
+      EXPECT_EQ(one.frames[k].position, r->frames[k].position) << "frame " << k;
+      EXPECT_EQ(one.frames[k].velocity, r->frames[k].velocity);
+      EXPECT_EQ(one.frames[k].angular_velocity, r->frames[k].angular_velocity);
+      ASSERT_EQ(one.frames[k].contacts.size(), r->frames[k].contacts.size());
+      EXPECT_EQ(0, std::memcmp(one.frames[k].contacts.data(), r->frames[k].contacts.data(),
+                               one.frames[k].contacts.size() * sizeof(sim::ContactRecord)));
+    }
+    ASSERT_EQ(one.events.size(), r->events.size());
+    for (std::size_t k = 0; k < one.events.size(); ++k) {
+      EXPECT_EQ(one.events[k].step, r->events[k].step);
+      EXPECT_EQ(one.events[k].body_a, r->events[k].body_a);
+      EXPECT_EQ(one.events[k].body_b, r->events[k].body_b);
+    }
+    ASSERT_EQ(one.records.size(), 3000u);
+    ASSERT_EQ(r->records.size(), 3000u);
+    for (std::size_t k = 0; k < one.records.size(); ++k) {
+      EXPECT_EQ(one.records[k].time, r->records[k].time) << "step " << k + 1;
+      EXPECT_EQ(one.records[k].drag_x, r->records[k].drag_x) << "step " << k + 1;
+      EXPECT_EQ(one.records[k].drag_y, r->records[k].drag_y) << "step " << k + 1;
+      EXPECT_EQ(one.records[k].events_end, r->records[k].events_end) << "step " << k + 1;
+    }
+  }
+  EXPECT_GT(one.events.size(), 0u);
+  double drag = 0.0;
+  for (const auto& rec : one.records) drag = std::max(drag, std::hypot(rec.drag_x, rec.drag_y));
+  EXPECT_GT(drag, 0.0);  // the intruder meets grains: the drag records are not all zero
+}
+
+// A blow-up ends advance() after the step that detected it, at the same step and with the
+// same message on 1 and 2 threads: an overlap beyond run.max_overlap (grains far too fast
+// for the time step), and a grain whose spin is not finite.
+TEST(Invariants, BlowUpEndsAdvanceAtTheSameStepOnAnyThreadCount) {
+  const std::int64_t parallel_min = sim::World::parallel_min();
+  sim::World::set_parallel_min(64);
+  const sim::Scene s = isolated_scene(0.4);
+  auto fast = random_gas(3000, 0.2, 20.0, 4);  // up to 20 m/s: 0.2 mm and more per step
+  const auto calm = random_gas(3000, 0.2, 0.05, 5);
+  // `spin`: after 10 clean steps, grain 1234 spins infinitely fast.
+  const auto stop = [&](const std::vector<sim::GrainInit>& gas, double dt, int threads, bool spin = false) {
+    omp_set_num_threads(threads);
+    sim::World w(s, gas, dt);
+    w.initialize();
+    if (spin) {
+      EXPECT_EQ(w.advance(10, false), 10);
+      EXPECT_FALSE(w.blow_up().detected);
+      w.grains().omega[1234] = std::numeric_limits<double>::infinity();
+    }
+    const std::int64_t done = w.advance(1000, false);
+    EXPECT_EQ(static_cast<std::size_t>(done), w.step_records().size());
+    return std::tuple{done, w.step_index(), w.blow_up().detected, w.blow_up().what};
+  };
+  const int before = omp_get_max_threads();
+  const auto overlap1 = stop(fast, 1e-5, 1), overlap2 = stop(fast, 1e-5, 2);
+  const auto spin1 = stop(calm, 3.2e-6, 1, true), spin2 = stop(calm, 3.2e-6, 2, true);
+  omp_set_num_threads(before);
+  sim::World::set_parallel_min(parallel_min);
+  EXPECT_TRUE(std::get<2>(overlap1));
+  EXPECT_NE(std::get<3>(overlap1).find("overlap of grains"), std::string::npos) << std::get<3>(overlap1);
+  EXPECT_LT(std::get<0>(overlap1), 1000);
+  EXPECT_EQ(std::get<0>(overlap1), std::get<1>(overlap1));  // steps done = the step index
+  EXPECT_EQ(overlap1, overlap2);
+  EXPECT_EQ(spin1, (std::tuple{std::int64_t{1}, std::int64_t{11}, true,
+                               std::string("grain 1234 has a non-finite position or velocity")}));
+  EXPECT_EQ(spin1, spin2);
 }
