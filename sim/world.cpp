@@ -186,10 +186,7 @@ double World::kick_drift() {
   return max_disp2;
 }
 
-void World::step(bool record) {
-  step_records_.clear();
-  advance(1, record);
-}
+void World::step(bool record) { advance(1, record); }
 
 std::int64_t World::advance(std::int64_t steps, bool record_last) {
   step_records_.clear();
@@ -256,10 +253,11 @@ std::int64_t World::steps_in_one_region(std::int64_t steps, bool record_last, bo
     const auto t = static_cast<std::size_t>(tid);
     ThreadSlot& slot = slots_[t];
     std::int64_t begin, end;
+    // The grain split balances what each thread does between barriers C and B: its finish
+    // and kick, and on thread 0 the gathering and the bookkeeping too.
     double start = omp_get_wtime();
     grain_split.range(tid, n, begin, end);
     slot.max_disp2 = kick_range<true>(begin, end);
-    grain_split.record(tid, omp_get_wtime() - start);
     for (std::int64_t s = 0; s < steps; ++s) {
       const bool record = record_last && s + 1 == steps;
       if (tid == 0) {
@@ -269,6 +267,7 @@ std::int64_t World::steps_in_one_region(std::int64_t steps, bool record_last, bo
         // The first build, the intruder's motion, or rebuilds every step.
         rebuild_anyway = !speed_.skin_rebuild || neighbours_.needs_rebuild(grains_, intruder_, 0.0);
       }
+      grain_split.record(tid, omp_get_wtime() - start);
       // Barrier B: every kick is done, so is the bookkeeping of the step.
       barrier.wait();
       if (s > 0 && !had_blow_up && lowest_non_finite(threads) != std::numeric_limits<std::int64_t>::max()) {
@@ -309,6 +308,7 @@ std::int64_t World::steps_in_one_region(std::int64_t steps, bool record_last, bo
       // Barrier C: every force is known. Every thread reaches the same verdict on a blow-up
       // in the pairs from the same slots: this step is then finished and the last one.
       barrier.wait();
+      start = omp_get_wtime();
       bool blew = false;
       for (int q = 0; q < threads; ++q)
         blew = blew || slots_[static_cast<std::size_t>(q)].blow.detected || slots_[static_cast<std::size_t>(q)].boundary_blow.detected;
@@ -321,13 +321,14 @@ std::int64_t World::steps_in_one_region(std::int64_t steps, bool record_last, bo
         step_records_.push_back({time(), drag_x_, drag_y_, events_.size()});
         ++done;
       }
-      start = omp_get_wtime();
       grain_split.range(tid, n, begin, end);
       std::int64_t woke = 0;  // nobody sleeps here
       slot.bad = finish_range<true>(begin, end, h, woke);
-      if (blew) break;
-      if (s + 1 < steps) slot.max_disp2 = kick_range<true>(begin, end);
-      grain_split.record(tid, omp_get_wtime() - start);
+      if (blew || s + 1 == steps) {
+        grain_split.record(tid, omp_get_wtime() - start);
+        break;
+      }
+      slot.max_disp2 = kick_range<true>(begin, end);
     }
   }
   grain_split.finish();

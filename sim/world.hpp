@@ -48,12 +48,13 @@ class World {
   void initialize(bool record = true);
   // One velocity-Verlet step. `record`: keep per-contact forces for make_frame().
   void step(bool record);
-  // `steps` velocity-Verlet steps, the last one recorded when `record_last`; stops after a
-  // step that detects a blow-up (a first one: a world that had one steps on). After a
-  // non-finite grain on several threads, the grains have also taken the first half kick of
-  // the next step (step_index() and time() are those of the step that blew up). Returns the steps done; step_records() holds one entry per
-  // step done. The same results as as many calls of step(); an all-awake world on several
-  // threads runs every step up to the next sleep check in one parallel region.
+  // `steps` velocity-Verlet steps, the last one recorded when `record_last`: the same
+  // results as as many calls of step(), but an all-awake world on several threads runs the
+  // steps up to the next sleep check in one parallel region. Returns the steps done, and
+  // step_records() holds one entry per step done. Stops after a step that detects a
+  // blow-up (a first one: a world that had one steps on); after a non-finite grain on
+  // several threads the grains have also taken the next step's first half kick
+  // (step_index() and time() are those of the step that blew up).
   std::int64_t advance(std::int64_t steps, bool record_last);
   // What a step of the last advance() (or step()) left: its time, the drag on the
   // intruder, and where its events end in events().
@@ -153,8 +154,8 @@ class World {
   // world had one before).
   std::int64_t steps_in_one_region(std::int64_t steps, bool record_last, bool had_blow_up);
   // Per-thread slots for `threads` threads; the same with the pair and boundary loops'
-  // outputs emptied; and their gathering in thread order (the serial order), every pair
-  // event before every boundary event. Returns where the boundary events start in events_.
+  // outputs emptied; and their gathering (gather_pair_output) in thread order, the serial
+  // order, every pair event before every boundary event.
   void reserve_thread_slots(int threads);
   void clear_pair_output(int threads);
   // Over the first `threads` slots: the largest grain displacement^2 of the kick, and the
@@ -167,7 +168,7 @@ class World {
   // against a sleeping step of 30-50 us).
   template <class Body>
   void split_loop(WorkSplit& split, int threads, std::int64_t n, Body&& body);
-  std::size_t gather_pair_output(int threads);
+  std::size_t gather_pair_output(int threads);  // returns where the boundary events start
   // One contact more or less for a grain (atomic: pairs of one grain may be on two threads).
   void count_contact(std::uint32_t grain, int change) {
     std::uint32_t& c = contacts_[grain];
