@@ -55,6 +55,60 @@ double total_energy(const sim::World& w) {
   return e;
 }
 
+// Runs every loop of a world in parallel from `items` on (the tests' index lists are
+// short); puts the threshold and OpenMP's thread count back when it goes.
+class ParallelFrom {
+ public:
+  explicit ParallelFrom(std::int64_t items) : items_(sim::World::parallel_min()), threads_(omp_get_max_threads()) {
+    sim::World::set_parallel_min(items);
+  }
+  ParallelFrom(const ParallelFrom&) = delete;
+  ParallelFrom& operator=(const ParallelFrom&) = delete;
+  ~ParallelFrom() {
+    sim::World::set_parallel_min(items_);
+    omp_set_num_threads(threads_);
+  }
+
+ private:
+  std::int64_t items_;
+  int threads_;
+};
+
+// 3,000 grains of gas (area fraction 0.27) on the floor, the intruder crossing them.
+sim::Scene intruder_in_gas() {
+  sim::Scene s = isolated_scene(0.4);
+  s.basal.scale = 1.0;
+  s.intruder.enabled = true;
+  s.intruder.start = {-0.02, 0.0};
+  s.intruder.end = {0.02, 0.0};
+  s.intruder.speed = 0.05;
+  return s;
+}
+
+// Every number of every frame, and every event, the same to the last bit.
+void expect_same_frames(const std::vector<sim::Frame>& a, const std::vector<sim::Frame>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    EXPECT_EQ(a[k].position, b[k].position) << "frame " << k;
+    EXPECT_EQ(a[k].velocity, b[k].velocity) << "frame " << k;
+    EXPECT_EQ(a[k].angle, b[k].angle) << "frame " << k;
+    EXPECT_EQ(a[k].angular_velocity, b[k].angular_velocity) << "frame " << k;
+    ASSERT_EQ(a[k].contacts.size(), b[k].contacts.size()) << "frame " << k;
+    EXPECT_EQ(0, std::memcmp(a[k].contacts.data(), b[k].contacts.data(), a[k].contacts.size() * sizeof(sim::ContactRecord)))
+        << "frame " << k;
+  }
+}
+
+void expect_same_events(const std::vector<sim::ContactEvent>& a, const std::vector<sim::ContactEvent>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    EXPECT_EQ(a[k].step, b[k].step) << "event " << k;
+    EXPECT_EQ(a[k].kind, b[k].kind) << "event " << k;
+    EXPECT_EQ(a[k].body_a, b[k].body_a) << "event " << k;
+    EXPECT_EQ(a[k].body_b, b[k].body_b) << "event " << k;
+  }
+}
+
 }  // namespace
 
 TEST(Invariants, UndampedFrictionlessGasKeepsItsEnergy) {
@@ -106,14 +160,8 @@ TEST(Invariants, MomentumIsConservedWithoutWalls) {
 // Same scene, 1 and 2 threads: every number of every frame identical to the last bit.
 // 3000 grains, every loop in parallel (the threshold lowered for the test).
 TEST(Invariants, ThreadCountDoesNotChangeResults) {
-  const std::int64_t parallel_min = sim::World::parallel_min();
-  sim::World::set_parallel_min(64);
-  sim::Scene s = isolated_scene(0.4);
-  s.basal.scale = 1.0;
-  s.intruder.enabled = true;
-  s.intruder.start = {-0.02, 0.0};
-  s.intruder.end = {0.02, 0.0};
-  s.intruder.speed = 0.05;
+  const ParallelFrom parallel(64);
+  const sim::Scene s = intruder_in_gas();
   const auto gas = random_gas(3000, 0.2, 0.05, 3);
   auto run = [&](int threads) {
     omp_set_num_threads(threads);
@@ -131,26 +179,11 @@ TEST(Invariants, ThreadCountDoesNotChangeResults) {
     }
     return std::pair{frames, events};
   };
-  const int before = omp_get_max_threads();
   const auto [f1, e1] = run(1);
   const auto [f2, e2] = run(2);
-  omp_set_num_threads(before);
-  sim::World::set_parallel_min(parallel_min);
-  ASSERT_EQ(f1.size(), f2.size());
-  for (std::size_t k = 0; k < f1.size(); ++k) {
-    EXPECT_EQ(f1[k].position, f2[k].position) << "frame " << k;
-    EXPECT_EQ(f1[k].velocity, f2[k].velocity);
-    EXPECT_EQ(f1[k].angular_velocity, f2[k].angular_velocity);
-    ASSERT_EQ(f1[k].contacts.size(), f2[k].contacts.size());
-    EXPECT_EQ(0, std::memcmp(f1[k].contacts.data(), f2[k].contacts.data(), f1[k].contacts.size() * sizeof(sim::ContactRecord)));
-  }
-  ASSERT_EQ(e1.size(), e2.size());
+  expect_same_frames(f1, f2);
+  expect_same_events(e1, e2);
   EXPECT_GT(e1.size(), 0u);
-  for (std::size_t k = 0; k < e1.size(); ++k) {
-    EXPECT_EQ(e1[k].step, e2[k].step);
-    EXPECT_EQ(e1[k].body_a, e2[k].body_a);
-    EXPECT_EQ(e1[k].body_b, e2[k].body_b);
-  }
 }
 
 // The same with sleeping at work: grains come to rest, fall asleep and are woken by the
@@ -164,8 +197,7 @@ TEST(Invariants, ThreadCountDoesNotChangeResultsWhileGrainsSleepAndWake) {
   s.intruder.end = {0.1, 0.0};
   s.intruder.speed = 0.2;
   const auto gas = random_gas(1500, 0.15, 0.01, 5);  // area fraction 0.27
-  const std::int64_t parallel_min = sim::World::parallel_min();
-  sim::World::set_parallel_min(64);  // the index lists are short: run them in parallel anyway
+  const ParallelFrom parallel(64);  // the index lists are short: run them in parallel anyway
   auto run = [&](int threads) {
     omp_set_num_threads(threads);
     sim::World w(s, gas, 3.2e-6);
@@ -182,43 +214,22 @@ TEST(Invariants, ThreadCountDoesNotChangeResultsWhileGrainsSleepAndWake) {
     }
     return std::tuple{frames, events, w.asleep_count(), w.wake_count()};
   };
-  const int before = omp_get_max_threads();
   const auto [f1, e1, asleep1, wakes1] = run(1);
   const auto [f2, e2, asleep2, wakes2] = run(2);
-  omp_set_num_threads(before);
-  sim::World::set_parallel_min(parallel_min);
   EXPECT_GT(asleep1, 500u);
   EXPECT_GT(wakes1, 20);
   EXPECT_EQ(asleep1, asleep2);
   EXPECT_EQ(wakes1, wakes2);
-  ASSERT_EQ(f1.size(), f2.size());
-  for (std::size_t k = 0; k < f1.size(); ++k) {
-    EXPECT_EQ(f1[k].position, f2[k].position) << "frame " << k;
-    EXPECT_EQ(f1[k].velocity, f2[k].velocity);
-    EXPECT_EQ(f1[k].angle, f2[k].angle);
-    ASSERT_EQ(f1[k].contacts.size(), f2[k].contacts.size());
-    EXPECT_EQ(0, std::memcmp(f1[k].contacts.data(), f2[k].contacts.data(), f1[k].contacts.size() * sizeof(sim::ContactRecord)));
-  }
-  ASSERT_EQ(e1.size(), e2.size());
-  for (std::size_t k = 0; k < e1.size(); ++k) {
-    EXPECT_EQ(e1[k].step, e2[k].step);
-    EXPECT_EQ(e1[k].body_a, e2[k].body_a);
-    EXPECT_EQ(e1[k].body_b, e2[k].body_b);
-  }
+  expect_same_frames(f1, f2);
+  expect_same_events(e1, e2);
 }
 
 // World::advance (what `chainscope simulate` calls between frames: one parallel region for
 // all the steps of an all-awake world) gives the steps of step() called one by one, to the
 // last bit, with each step's drag and events in its record.
 TEST(Invariants, AdvanceGivesTheStepsOfStepOneByOne) {
-  const std::int64_t parallel_min = sim::World::parallel_min();
-  sim::World::set_parallel_min(64);
-  sim::Scene s = isolated_scene(0.4);
-  s.basal.scale = 1.0;
-  s.intruder.enabled = true;
-  s.intruder.start = {-0.02, 0.0};
-  s.intruder.end = {0.02, 0.0};
-  s.intruder.speed = 0.05;
+  const ParallelFrom parallel(64);
+  const sim::Scene s = intruder_in_gas();
   const auto gas = random_gas(3000, 0.2, 0.05, 3);
   struct Run {
     std::vector<sim::Frame> frames;
@@ -252,26 +263,10 @@ TEST(Invariants, AdvanceGivesTheStepsOfStepOneByOne) {
     }
     return r;
   };
-  const int before = omp_get_max_threads();
   const Run one = stepped(1, false), two = stepped(2, true), two_one_by_one = stepped(2, false);
-  omp_set_num_threads(before);
-  sim::World::set_parallel_min(parallel_min);
   for (const Run* r : {&two, &two_one_by_one}) {
-    ASSERT_EQ(one.frames.size(), r->frames.size());
-    for (std::size_t k = 0; k < one.frames.size(); ++k) {
-      EXPECT_EQ(one.frames[k].position, r->frames[k].position) << "frame " << k;
-      EXPECT_EQ(one.frames[k].velocity, r->frames[k].velocity);
-      EXPECT_EQ(one.frames[k].angular_velocity, r->frames[k].angular_velocity);
-      ASSERT_EQ(one.frames[k].contacts.size(), r->frames[k].contacts.size());
-      EXPECT_EQ(0, std::memcmp(one.frames[k].contacts.data(), r->frames[k].contacts.data(),
-                               one.frames[k].contacts.size() * sizeof(sim::ContactRecord)));
-    }
-    ASSERT_EQ(one.events.size(), r->events.size());
-    for (std::size_t k = 0; k < one.events.size(); ++k) {
-      EXPECT_EQ(one.events[k].step, r->events[k].step);
-      EXPECT_EQ(one.events[k].body_a, r->events[k].body_a);
-      EXPECT_EQ(one.events[k].body_b, r->events[k].body_b);
-    }
+    expect_same_frames(one.frames, r->frames);
+    expect_same_events(one.events, r->events);
     ASSERT_EQ(one.records.size(), 3000u);
     ASSERT_EQ(r->records.size(), 3000u);
     for (std::size_t k = 0; k < one.records.size(); ++k) {
@@ -291,8 +286,7 @@ TEST(Invariants, AdvanceGivesTheStepsOfStepOneByOne) {
 // same message on 1 and 2 threads: an overlap beyond run.max_overlap (grains far too fast
 // for the time step), and a grain whose spin is not finite.
 TEST(Invariants, BlowUpEndsAdvanceAtTheSameStepOnAnyThreadCount) {
-  const std::int64_t parallel_min = sim::World::parallel_min();
-  sim::World::set_parallel_min(64);
+  const ParallelFrom parallel(64);
   const sim::Scene s = isolated_scene(0.4);
   auto fast = random_gas(3000, 0.2, 20.0, 4);  // up to 20 m/s: 0.2 mm and more per step
   const auto calm = random_gas(3000, 0.2, 0.05, 5);
@@ -310,11 +304,8 @@ TEST(Invariants, BlowUpEndsAdvanceAtTheSameStepOnAnyThreadCount) {
     EXPECT_EQ(static_cast<std::size_t>(done), w.step_records().size());
     return std::tuple{done, w.step_index(), w.blow_up().detected, w.blow_up().what};
   };
-  const int before = omp_get_max_threads();
   const auto overlap1 = stop(fast, 1e-5, 1), overlap2 = stop(fast, 1e-5, 2);
   const auto spin1 = stop(calm, 3.2e-6, 1, true), spin2 = stop(calm, 3.2e-6, 2, true);
-  omp_set_num_threads(before);
-  sim::World::set_parallel_min(parallel_min);
   EXPECT_TRUE(std::get<2>(overlap1));
   EXPECT_NE(std::get<3>(overlap1).find("overlap of grains"), std::string::npos) << std::get<3>(overlap1);
   EXPECT_LT(std::get<0>(overlap1), 1000);
