@@ -9,11 +9,13 @@
 #include <random>
 #include <tuple>
 
+#include "common/parallel_from.hpp"
 #include "common/test_scenes.hpp"
 #include "common/tolerance.hpp"
 
 using namespace chainscope;
 using chainscope::testing::isolated_scene;
+using chainscope::testing::ParallelFrom;
 
 namespace {
 
@@ -54,25 +56,6 @@ double total_energy(const sim::World& w) {
   }
   return e;
 }
-
-// Runs every loop of a world in parallel from `items` on (the tests' index lists are
-// short); puts the threshold and OpenMP's thread count back when it goes.
-class ParallelFrom {
- public:
-  explicit ParallelFrom(std::int64_t items) : items_(sim::World::parallel_min()), threads_(omp_get_max_threads()) {
-    sim::World::set_parallel_min(items);
-  }
-  ParallelFrom(const ParallelFrom&) = delete;
-  ParallelFrom& operator=(const ParallelFrom&) = delete;
-  ~ParallelFrom() {
-    sim::World::set_parallel_min(items_);
-    omp_set_num_threads(threads_);
-  }
-
- private:
-  std::int64_t items_;
-  int threads_;
-};
 
 // 3,000 grains of gas (area fraction 0.27) on the floor, the intruder crossing them.
 sim::Scene intruder_in_gas() {

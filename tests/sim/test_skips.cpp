@@ -2,11 +2,15 @@
 // (doing the work anyway) must give the same numbers to the last bit.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <random>
 
+#include "common/parallel_from.hpp"
 #include "common/test_scenes.hpp"
 #include "sim/packing.hpp"
+#include "sim/simulation.hpp"
 #include "sim/world.hpp"
 
 namespace chainscope {
@@ -127,6 +131,96 @@ TEST(Skips, SleepingListsGrownInPlaceEqualFreshOnes) {
   }
   EXPECT_GT(wa.wake_count(), 5);
   EXPECT_GT(wa.asleep_count(), 10u);
+}
+
+}  // namespace
+}  // namespace chainscope
+
+namespace chainscope {
+namespace {
+
+// Everything a run hands on, copied.
+struct Collected final : sim::EventSink {
+  std::vector<sim::Frame> frames;
+  std::vector<sim::ContactEvent> events;
+  std::vector<sim::DragSample> drags;
+  void on(const sim::FrameReady& e) override { frames.push_back(e.frame); }
+  void on(const sim::ContactMade& e) override { events.push_back(e.event); }
+  void on(const sim::ContactBroken& e) override { events.push_back(e.event); }
+  void on(const sim::DragSampled& e) override { drags.push_back(e.sample); }
+};
+
+// The intruder pushed at 50 mm/s through a 100 mm cell of about 500 grains for 0.02 s
+// (6,250 steps): frames every 1,563 steps (longer than Simulation::run's blocks of 1,024),
+// drag samples every 219. `threads` 2 with every loop in parallel: the all-awake steps run
+// in World::advance's one-region blocks.
+Collected simulate(bool sleep, bool frame_skip, int threads) {
+  const testing::ParallelFrom parallel(64);
+  Scene s;
+  s.cell.width = s.cell.height = 0.1;
+  s.intruder.start = {-0.04, 0.0};
+  s.intruder.end = {0.04, 0.0};
+  s.intruder.speed = 0.05;
+  s.run.duration = 0.02;
+  s.run.relax_time = 0.005;
+  s.run.frame_interval = 0.005;
+  s.run.drag_interval = 0.0007;
+  s.speed.sleep = sleep;
+  s.speed.frame_skip = frame_skip;
+  sim::Simulation simulation(s, "", threads);
+  simulation.prepare();
+  Collected c;
+  simulation.run(c);
+  return c;
+}
+
+void expect_same_run(const Collected& a, const Collected& b) {
+  ASSERT_EQ(a.frames.size(), b.frames.size());
+  for (std::size_t k = 0; k < a.frames.size(); ++k) {
+    EXPECT_EQ(a.frames[k].step, b.frames[k].step) << "frame " << k;
+    EXPECT_EQ(a.frames[k].time, b.frames[k].time) << "frame " << k;
+    EXPECT_EQ(a.frames[k].position, b.frames[k].position) << "frame " << k;
+    EXPECT_EQ(a.frames[k].velocity, b.frames[k].velocity) << "frame " << k;
+    EXPECT_EQ(a.frames[k].angular_velocity, b.frames[k].angular_velocity) << "frame " << k;
+    ASSERT_EQ(a.frames[k].contacts.size(), b.frames[k].contacts.size()) << "frame " << k;
+    EXPECT_EQ(0, std::memcmp(a.frames[k].contacts.data(), b.frames[k].contacts.data(),
+                             a.frames[k].contacts.size() * sizeof(sim::ContactRecord)))
+        << "frame " << k;
+  }
+  ASSERT_EQ(a.events.size(), b.events.size());
+  for (std::size_t k = 0; k < a.events.size(); ++k) {
+    EXPECT_EQ(a.events[k].time, b.events[k].time) << "event " << k;
+    EXPECT_EQ(a.events[k].step, b.events[k].step) << "event " << k;
+    EXPECT_EQ(a.events[k].kind, b.events[k].kind) << "event " << k;
+    EXPECT_EQ(a.events[k].body_a, b.events[k].body_a) << "event " << k;
+    EXPECT_EQ(a.events[k].body_b, b.events[k].body_b) << "event " << k;
+  }
+  ASSERT_EQ(a.drags.size(), b.drags.size());
+  for (std::size_t k = 0; k < a.drags.size(); ++k) {
+    EXPECT_EQ(a.drags[k].time, b.drags[k].time) << "drag sample " << k;
+    EXPECT_EQ(a.drags[k].force[0], b.drags[k].force[0]) << "drag sample " << k;
+    EXPECT_EQ(a.drags[k].force[1], b.drags[k].force[1]) << "drag sample " << k;
+    EXPECT_EQ(a.drags[k].force_max, b.drags[k].force_max) << "drag sample " << k;
+  }
+}
+
+// speed.frame_skip = false records forces and builds a frame on every step, and steps the
+// world one step at a time; on (the default), Simulation::run steps it in blocks up to the
+// next frame and hands on each step's events and drag afterwards. The run must be the same,
+// with sleeping off (every step in the one-region blocks) and on, and on 1 thread.
+TEST(Skips, FrameSkipAndBlocksOfStepsAreExact) {
+  for (const bool sleep : {false, true}) {
+    SCOPED_TRACE(sleep ? "sleeping on" : "sleeping off");
+    const Collected blocks = simulate(sleep, true, 2);
+    expect_same_run(blocks, simulate(sleep, false, 2));
+    expect_same_run(blocks, simulate(sleep, true, 1));
+    EXPECT_EQ(blocks.frames.size(), 4u);  // time 0, then steps 1,563, 3,126 and 4,689
+    EXPECT_EQ(blocks.drags.size(), 28u);  // every 219 steps of 6,250
+    EXPECT_GT(blocks.events.size(), 50u);
+    double drag = 0.0;
+    for (const auto& d : blocks.drags) drag = std::max(drag, d.force_max);
+    EXPECT_GT(drag, 0.0);
+  }
 }
 
 }  // namespace
