@@ -4,18 +4,20 @@
 #include <omp.h>
 
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <random>
 #include <tuple>
 
 #include "common/parallel_from.hpp"
+#include "common/same_run.hpp"
 #include "common/test_scenes.hpp"
 #include "common/tolerance.hpp"
 
 using namespace chainscope;
 using chainscope::testing::isolated_scene;
 using chainscope::testing::ParallelFrom;
+using chainscope::testing::expect_same_events;
+using chainscope::testing::expect_same_frames;
 
 namespace {
 
@@ -57,39 +59,16 @@ double total_energy(const sim::World& w) {
   return e;
 }
 
-// 3,000 grains of gas (area fraction 0.27) on the floor, the intruder crossing them.
-sim::Scene intruder_in_gas() {
-  sim::Scene s = isolated_scene(0.4);
+// A square cell of side `cell` with floor friction, the intruder moving at `speed` from
+// x = -reach to +reach through the gas the test puts in it.
+sim::Scene intruder_in_gas(double cell = 0.4, double reach = 0.02, double speed = 0.05) {
+  sim::Scene s = isolated_scene(cell);
   s.basal.scale = 1.0;
   s.intruder.enabled = true;
-  s.intruder.start = {-0.02, 0.0};
-  s.intruder.end = {0.02, 0.0};
-  s.intruder.speed = 0.05;
+  s.intruder.start = {-reach, 0.0};
+  s.intruder.end = {reach, 0.0};
+  s.intruder.speed = speed;
   return s;
-}
-
-// Every number of every frame, and every event, the same to the last bit.
-void expect_same_frames(const std::vector<sim::Frame>& a, const std::vector<sim::Frame>& b) {
-  ASSERT_EQ(a.size(), b.size());
-  for (std::size_t k = 0; k < a.size(); ++k) {
-    EXPECT_EQ(a[k].position, b[k].position) << "frame " << k;
-    EXPECT_EQ(a[k].velocity, b[k].velocity) << "frame " << k;
-    EXPECT_EQ(a[k].angle, b[k].angle) << "frame " << k;
-    EXPECT_EQ(a[k].angular_velocity, b[k].angular_velocity) << "frame " << k;
-    ASSERT_EQ(a[k].contacts.size(), b[k].contacts.size()) << "frame " << k;
-    EXPECT_EQ(0, std::memcmp(a[k].contacts.data(), b[k].contacts.data(), a[k].contacts.size() * sizeof(sim::ContactRecord)))
-        << "frame " << k;
-  }
-}
-
-void expect_same_events(const std::vector<sim::ContactEvent>& a, const std::vector<sim::ContactEvent>& b) {
-  ASSERT_EQ(a.size(), b.size());
-  for (std::size_t k = 0; k < a.size(); ++k) {
-    EXPECT_EQ(a[k].step, b[k].step) << "event " << k;
-    EXPECT_EQ(a[k].kind, b[k].kind) << "event " << k;
-    EXPECT_EQ(a[k].body_a, b[k].body_a) << "event " << k;
-    EXPECT_EQ(a[k].body_b, b[k].body_b) << "event " << k;
-  }
 }
 
 }  // namespace
@@ -173,12 +152,7 @@ TEST(Invariants, ThreadCountDoesNotChangeResults) {
 // intruder, and the index lists of awake grains and active pairs are long enough for
 // every loop to run in parallel.
 TEST(Invariants, ThreadCountDoesNotChangeResultsWhileGrainsSleepAndWake) {
-  sim::Scene s = isolated_scene(0.3);
-  s.basal.scale = 1.0;
-  s.intruder.enabled = true;
-  s.intruder.start = {-0.1, 0.0};
-  s.intruder.end = {0.1, 0.0};
-  s.intruder.speed = 0.2;
+  const sim::Scene s = intruder_in_gas(0.3, 0.1, 0.2);
   const auto gas = random_gas(1500, 0.15, 0.01, 5);  // area fraction 0.27
   const ParallelFrom parallel(64);  // the index lists are short: run them in parallel anyway
   auto run = [&](int threads) {

@@ -4,10 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <random>
 
 #include "common/parallel_from.hpp"
+#include "common/same_run.hpp"
 #include "common/test_scenes.hpp"
 #include "sim/packing.hpp"
 #include "sim/simulation.hpp"
@@ -175,33 +175,9 @@ Collected simulate(bool sleep, bool frame_skip, int threads) {
 }
 
 void expect_same_run(const Collected& a, const Collected& b) {
-  ASSERT_EQ(a.frames.size(), b.frames.size());
-  for (std::size_t k = 0; k < a.frames.size(); ++k) {
-    EXPECT_EQ(a.frames[k].step, b.frames[k].step) << "frame " << k;
-    EXPECT_EQ(a.frames[k].time, b.frames[k].time) << "frame " << k;
-    EXPECT_EQ(a.frames[k].position, b.frames[k].position) << "frame " << k;
-    EXPECT_EQ(a.frames[k].velocity, b.frames[k].velocity) << "frame " << k;
-    EXPECT_EQ(a.frames[k].angular_velocity, b.frames[k].angular_velocity) << "frame " << k;
-    ASSERT_EQ(a.frames[k].contacts.size(), b.frames[k].contacts.size()) << "frame " << k;
-    EXPECT_EQ(0, std::memcmp(a.frames[k].contacts.data(), b.frames[k].contacts.data(),
-                             a.frames[k].contacts.size() * sizeof(sim::ContactRecord)))
-        << "frame " << k;
-  }
-  ASSERT_EQ(a.events.size(), b.events.size());
-  for (std::size_t k = 0; k < a.events.size(); ++k) {
-    EXPECT_EQ(a.events[k].time, b.events[k].time) << "event " << k;
-    EXPECT_EQ(a.events[k].step, b.events[k].step) << "event " << k;
-    EXPECT_EQ(a.events[k].kind, b.events[k].kind) << "event " << k;
-    EXPECT_EQ(a.events[k].body_a, b.events[k].body_a) << "event " << k;
-    EXPECT_EQ(a.events[k].body_b, b.events[k].body_b) << "event " << k;
-  }
-  ASSERT_EQ(a.drags.size(), b.drags.size());
-  for (std::size_t k = 0; k < a.drags.size(); ++k) {
-    EXPECT_EQ(a.drags[k].time, b.drags[k].time) << "drag sample " << k;
-    EXPECT_EQ(a.drags[k].force[0], b.drags[k].force[0]) << "drag sample " << k;
-    EXPECT_EQ(a.drags[k].force[1], b.drags[k].force[1]) << "drag sample " << k;
-    EXPECT_EQ(a.drags[k].force_max, b.drags[k].force_max) << "drag sample " << k;
-  }
+  testing::expect_same_frames(a.frames, b.frames);
+  testing::expect_same_events(a.events, b.events);
+  testing::expect_same_drags(a.drags, b.drags);
 }
 
 // speed.frame_skip = false records forces and builds a frame on every step, and steps the
