@@ -20,9 +20,10 @@ inline void expect_same_frames(const std::vector<sim::Frame>& a, const std::vect
     EXPECT_EQ(a[k].angle, b[k].angle) << "frame " << k;
     EXPECT_EQ(a[k].angular_velocity, b[k].angular_velocity) << "frame " << k;
     ASSERT_EQ(a[k].contacts.size(), b[k].contacts.size()) << "frame " << k;
-    if (!a[k].contacts.empty())  // (memcmp must not be given the null data() of an empty vector)
+    if (!a[k].contacts.empty()) {  // (memcmp must not be given the null data() of an empty vector)
       EXPECT_EQ(0, std::memcmp(a[k].contacts.data(), b[k].contacts.data(), a[k].contacts.size() * sizeof(sim::ContactRecord)))
           << "frame " << k;
+    }
   }
 }
 
