@@ -136,8 +136,10 @@ void BM_StreamThreads(benchmark::State& state) {
 #pragma omp parallel num_threads(threads)
     {
       const auto t = static_cast<std::size_t>(omp_get_thread_num());
-      const std::size_t begin = n * t / static_cast<std::size_t>(threads);
-      const std::size_t end = n * (t + 1) / static_cast<std::size_t>(threads);
+      // Cut on multiples of 8 items, as WorkSplit does: a half that starts on an odd item
+      // is off the 16-byte alignment, which alone cost the second thread 1.25x here.
+      const std::size_t begin = n * t / static_cast<std::size_t>(threads) / 8 * 8;
+      const std::size_t end = t + 1 == static_cast<std::size_t>(threads) ? n : n * (t + 1) / static_cast<std::size_t>(threads) / 8 * 8;
       for (int k = 0; k < passes; ++k) {
 #pragma omp simd
         for (std::size_t q = begin; q < end; ++q) ys[q] += 1e-9 * xs[q];

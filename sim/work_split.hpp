@@ -36,10 +36,8 @@ class WorkSplit {
     double before = 0.0;
     for (int s = 0; s < t; ++s) before += share_[static_cast<std::size_t>(s)];
     const double upto = before + share_[static_cast<std::size_t>(t)];
-    begin = std::clamp<std::int64_t>(static_cast<std::int64_t>(before * static_cast<double>(n) + 0.5), 0, n);
-    end = t + 1 == static_cast<int>(share_.size())
-              ? n
-              : std::clamp<std::int64_t>(static_cast<std::int64_t>(upto * static_cast<double>(n) + 0.5), begin, n);
+    begin = cut(before, n);
+    end = t + 1 == static_cast<int>(share_.size()) ? n : std::max(begin, cut(upto, n));
   }
   // Thread t took this long for its range (called by each thread in the region).
   void record(int t, double seconds) {
@@ -81,6 +79,16 @@ class WorkSplit {
   double share(int t) const { return share_[static_cast<std::size_t>(t)]; }
 
  private:
+  // Cut points fall on multiples of kAlign items (64 bytes of doubles), so that every range
+  // starts on the alignment of its arrays. A vectorised loop over a range that starts on an
+  // odd item makes every 16-byte access straddle; on the benchmark VM that alone made a
+  // streaming loop 1.25x slower on the second thread (BM_StreamThreads, whose halves had
+  // been cut at an odd item: docs/performance.md, section 6).
+  static constexpr std::int64_t kAlign = 8;
+  static std::int64_t cut(double fraction, std::int64_t n) {
+    const auto c = static_cast<std::int64_t>(fraction * static_cast<double>(n) / kAlign + 0.5) * kAlign;
+    return std::clamp<std::int64_t>(c, 0, n);
+  }
   static constexpr double kRate = 0.05;  // the split follows a change of speed within ~20 calls
   // Each thread writes its timing on a cache line of its own (a line written by two cores
   // in turn crosses between them every time).

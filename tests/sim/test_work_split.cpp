@@ -37,9 +37,29 @@ TEST(WorkSplit, EqualSharesAtFirstAndRangesTile) {
   split.start(3);
   for (const std::int64_t n : {0, 1, 2, 7, 1000, 15364}) expect_tiling(split, 3, n);
   std::int64_t b, e;
+  split.range(1, 960, b, e);
+  EXPECT_EQ(b, 320);
+  EXPECT_EQ(e, 640);
+}
+
+TEST(WorkSplit, CutsFallOnMultiplesOfEightItems) {
+  // A range that starts on an odd item starts off the arrays' 16-byte alignment: on this
+  // VM that alone made a streaming loop 1.25x slower on the second thread.
+  WorkSplit split;
+  split.start(3);
+  std::int64_t b, e;
   split.range(1, 900, b, e);
-  EXPECT_EQ(b, 300);
+  EXPECT_EQ(b, 304);  // a third of 900 is 300: the nearest multiple of 8
   EXPECT_EQ(e, 600);
+  split.range(2, 900, b, e);
+  EXPECT_EQ(b, 600);
+  EXPECT_EQ(e, 900);  // the last range ends at n
+  train_two(split, 1.7);
+  for (const std::int64_t n : {15364, 7925, 13}) {
+    split.range(1, n, b, e);
+    EXPECT_EQ(b % 8, 0) << n;
+    expect_tiling(split, 2, n);
+  }
 }
 
 TEST(WorkSplit, SharesFollowSpeedTowardsEqualTimes) {
@@ -72,14 +92,14 @@ TEST(WorkSplit, ASerialCallTakesEverythingAndKeepsTheLearnedShares) {
   EXPECT_NEAR(learned, 0.75, 1e-6);
   split.start(1);
   std::int64_t b, e;
-  split.range(0, 1000, b, e);
+  split.range(0, 1600, b, e);
   EXPECT_EQ(b, 0);
-  EXPECT_EQ(e, 1000);
+  EXPECT_EQ(e, 1600);
   split.record(0, 1.0);
   split.finish();
   split.start(2);
   EXPECT_EQ(split.share(0), learned);
-  split.range(1, 1000, b, e);
-  EXPECT_EQ(b, 750);
-  EXPECT_EQ(e, 1000);
+  split.range(1, 1600, b, e);
+  EXPECT_EQ(b, 1200);
+  EXPECT_EQ(e, 1600);
 }
