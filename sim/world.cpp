@@ -9,6 +9,7 @@
 
 #include "sim/contact_lanes.hpp"
 #include "sim/errors.hpp"
+#include "sim/half_kick_drift.hpp"
 #include "sim/spin_barrier.hpp"
 
 namespace chainscope::sim {
@@ -136,38 +137,20 @@ void World::initialize(bool record) {
 template <bool All>
 double World::kick_range(std::int64_t begin, std::int64_t end) {
   GrainStore& g = grains_;
-  const std::uint32_t* __restrict list = awake_.data();
-  const double h = 0.5 * dt_;
-  const double dt = dt_;
-  // First half kick and drift. A held grain has v = 0 and F = 0, so its position is
-  // unchanged to the last bit without a special case.
-  double* __restrict x = g.x.data();
-  double* __restrict y = g.y.data();
-  double* __restrict vx = g.vx.data();
-  double* __restrict vy = g.vy.data();
-  double* __restrict om = g.omega.data();
-  double* __restrict ang = g.angle.data();
-  const double* __restrict fx = g.fx.data();
-  const double* __restrict fy = g.fy.data();
-  const double* __restrict tq = g.torque.data();
-  const double* __restrict im = g.inv_mass.data();
-  const double* __restrict ii = g.inv_inertia.data();
-  const double* __restrict xr = g.x_ref.data();
-  const double* __restrict yr = g.y_ref.data();
-  double max_disp2 = 0.0;
-#pragma omp simd reduction(max : max_disp2)
-  for (std::int64_t q = begin; q < end; ++q) {
-    const std::int64_t k = All ? q : list[q];
-    vx[k] += h * fx[k] * im[k];
-    vy[k] += h * fy[k] * im[k];
-    om[k] += h * tq[k] * ii[k];
-    x[k] += dt * vx[k];
-    y[k] += dt * vy[k];
-    ang[k] += dt * om[k];
-    const double dx = x[k] - xr[k], dy = y[k] - yr[k];
-    max_disp2 = std::max(max_disp2, dx * dx + dy * dy);
-  }
-  return max_disp2;
+  const HalfKickDriftArrays arrays{.x = g.x.data(),
+                                   .y = g.y.data(),
+                                   .vx = g.vx.data(),
+                                   .vy = g.vy.data(),
+                                   .omega = g.omega.data(),
+                                   .angle = g.angle.data(),
+                                   .fx = g.fx.data(),
+                                   .fy = g.fy.data(),
+                                   .torque = g.torque.data(),
+                                   .inv_mass = g.inv_mass.data(),
+                                   .inv_inertia = g.inv_inertia.data(),
+                                   .x_ref = g.x_ref.data(),
+                                   .y_ref = g.y_ref.data()};
+  return half_kick_drift(arrays, All ? nullptr : awake_.data(), begin, end, 0.5 * dt_, dt_);
 }
 
 template <bool All>
