@@ -6,13 +6,15 @@
 // (/200/0) and of the same steps as the simulator takes them, a block at a time (/200/1),
 // on one world that alternates blocks of steps on 1 and 2 threads, so that the machine's
 // drift (on a shared VM the cores' speeds move minute to minute) hits both counts alike;
-// it reports the medians over blocks and their ratio. BM_StreamThreads is the machine's
-// ceiling for that ratio: a loop with no dependence between threads and no barrier inside
-// a block (y += c x over two arrays) streaming as many bytes as the step's world holds,
-// timed the same way. Reports ns per grain-step. The packing is generated once and cached next to
+// it reports the medians over blocks and their ratio, with the one-thread blocks pinned to
+// each core in turn (see alternate_thread_counts). BM_StreamThreads is a loop with no
+// dependence between threads and no barrier inside a block (y += c x over two arrays,
+// halved statically) streaming as many bytes as the step's world holds, timed the same
+// way. Reports ns per grain-step. The packing is generated once and cached next to
 // the binary (base_case_packing.csv) so profiling runs start at once.
 #include <benchmark/benchmark.h>
 #include <omp.h>
+#include <sched.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -78,24 +80,74 @@ double median(std::vector<double> v) {
   return v.size() % 2 == 1 ? v[m] : 0.5 * (v[m - 1] + v[m]);
 }
 
+// The CPUs the calling thread may run on.
+std::vector<int> allowed_cpus(const cpu_set_t& set) {
+  std::vector<int> cpus;
+  for (int c = 0; c < CPU_SETSIZE; ++c)
+    if (CPU_ISSET(c, &set)) cpus.push_back(c);
+  return cpus;
+}
+
 // Runs block(threads) on 1 and 2 threads in turn, once per iteration (after one warm-up
-// pair), and reports the medians over the iterations (counter names end in `unit`), the
-// ratio of the medians and the median of the per-iteration ratios.
+// pair, which also starts the OpenMP team with every CPU allowed), and reports medians
+// over the iterations (counter names end in `unit`).
+//
+// The one-thread blocks are pinned to the first two allowed CPUs in turn (the two-thread
+// blocks to both): on the shared VM of this project one core has run the same code up to
+// 1.5x slower than the other for hours, so an unpinned one-thread block measures whichever
+// core the OS chose. Reported:
+// the median on each CPU (_1_thread_cpuA, _1_thread_cpuB), their mean (_1_thread: one
+// thread on an average core), the two-thread median, ratio_of_medians (the mean core's
+// time over the two-thread time), median_ratio (the same per iteration), and what perfect
+// scaling would give: two_core_ideal = 1 / (1/tA + 1/tB) (both cores busy, work split in
+// proportion to their speeds, no cost of sharing), ceiling = _1_thread / two_core_ideal
+// (2.0 for equal cores) and efficiency = two_core_ideal / _2_threads.
 template <class Block>
 void alternate_thread_counts(benchmark::State& state, const std::string& unit, Block&& block) {
+  cpu_set_t all;
+  CPU_ZERO(&all);
+  sched_getaffinity(0, sizeof all, &all);
+  const std::vector<int> cpus = allowed_cpus(all);
+  const int pinned = std::min<int>(2, static_cast<int>(cpus.size()));
+  // The calling thread on CPU `which` of the first two, the team's other thread on the
+  // other one. (An idle OpenMP worker spins for a while after a region: left on the CPU of
+  // a one-thread block, it would take turns with it.)
+  const auto place = [&](int which) {
+    if (pinned < 2) return;
+#pragma omp parallel num_threads(2)
+    {
+      const int t = omp_get_thread_num();
+      cpu_set_t one;
+      CPU_ZERO(&one);
+      CPU_SET(cpus[static_cast<std::size_t>(t == 0 ? which : 1 - which)], &one);
+      sched_setaffinity(0, sizeof one, &one);
+    }
+  };
   block(1);
   block(2);
-  std::vector<double> one, two, ratio;
+  std::vector<double> on_cpu[2], two, ratio;
   for (auto _ : state) {
-    one.push_back(block(1));
+    const int which = static_cast<int>(two.size() % static_cast<std::size_t>(pinned));
+    place(which);
+    const double t1 = block(1);
+    on_cpu[which].push_back(t1);
     two.push_back(block(2));
-    ratio.push_back(one.back() / two.back());
+    ratio.push_back(t1 / two.back());
   }
-  state.counters[unit + "_1_thread"] = median(one);
+  // Every thread of the team may run anywhere again.
+#pragma omp parallel num_threads(pinned)
+  sched_setaffinity(0, sizeof all, &all);
+  const double a = median(on_cpu[0]), b = pinned > 1 && !on_cpu[1].empty() ? median(on_cpu[1]) : a;
+  const double one = 0.5 * (a + b), ideal = 1.0 / (1.0 / a + 1.0 / b);
+  state.counters[unit + "_1_thread_cpuA"] = a;
+  state.counters[unit + "_1_thread_cpuB"] = b;
+  state.counters[unit + "_1_thread"] = one;
   state.counters[unit + "_2_threads"] = median(two);
-  state.counters["ratio_of_medians"] = median(one) / median(two);
+  state.counters["ratio_of_medians"] = one / median(two);
   state.counters["median_ratio"] = median(ratio);
-  state.counters["blocks"] = static_cast<double>(one.size());
+  state.counters["ceiling"] = one / ideal;
+  state.counters["efficiency"] = ideal / median(two);
+  state.counters["blocks"] = static_cast<double>(two.size());
 }
 
 // One iteration: a block of steps on 1 thread, then the same number on 2 threads; the
