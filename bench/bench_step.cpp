@@ -95,13 +95,13 @@ std::vector<int> allowed_cpus(const cpu_set_t& set) {
 // The one-thread blocks are pinned to the first two allowed CPUs in turn (the two-thread
 // blocks to both): on the shared VM of this project one core has run the same code up to
 // 1.5x slower than the other for hours, so an unpinned one-thread block measures whichever
-// core the OS chose. Reported:
-// the median on each CPU (_1_thread_cpuA, _1_thread_cpuB), their mean (_1_thread: one
-// thread on an average core), the two-thread median, ratio_of_medians (the mean core's
-// time over the two-thread time), median_ratio (the same per iteration), and what perfect
-// scaling would give: two_core_ideal = 1 / (1/tA + 1/tB) (both cores busy, work split in
-// proportion to their speeds, no cost of sharing), ceiling = _1_thread / two_core_ideal
-// (2.0 for equal cores) and efficiency = two_core_ideal / _2_threads.
+// core the OS chose. Reported: the median on each CPU (_1_thread_cpuA, _1_thread_cpuB),
+// their mean (_1_thread: one thread on an average core), the two-thread median,
+// ratio_of_medians (the mean core's time over the two-thread time), median_ratio (the
+// same per iteration), and against perfect scaling, whose time is ideal = 1 / (1/tA +
+// 1/tB) (both cores busy, the work split in proportion to their speeds, nothing lost to
+// sharing): ceiling = _1_thread / ideal (2.0 for equal cores) and efficiency = ideal /
+// _2_threads.
 template <class Block>
 void alternate_thread_counts(benchmark::State& state, const std::string& unit, Block&& block) {
   cpu_set_t all;

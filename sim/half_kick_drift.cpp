@@ -45,8 +45,8 @@ template <bool All>
 // 11.5 us (docs/performance.md, section 6). No multiply-add is fused
 // (-ffp-contract=off), so both variants give the same bits.
 __attribute__((target_clones("avx2", "default")))
-double half_kick_drift(const HalfKickDriftArrays& a, const std::uint32_t* list, std::int64_t begin, std::int64_t end,
-                  double half_dt, double dt) {
+double half_kick_drift(const HalfKickDriftArrays& a, const std::uint32_t* list, std::int64_t begin,
+                       std::int64_t end, double half_dt, double dt) {
   if (list == nullptr) return kick_drift_loop<true>(a, list, begin, end, half_dt, dt);
   return kick_drift_loop<false>(a, list, begin, end, half_dt, dt);
 }

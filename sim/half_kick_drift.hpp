@@ -1,6 +1,6 @@
 // The first half of a velocity-Verlet step for a range of grains: the half kick
 // v += (dt/2) F/m, omega += (dt/2) tau/I, then the drift x += dt v, angle += dt omega
-// (SPEC 2.5). A held grain has v = 0 and F = 0, so its position is unchanged to the last
+// (SPEC 2.4). A held grain has v = 0 and F = 0, so its position is unchanged to the last
 // bit without a special case.
 #pragma once
 #include <cstdint>
@@ -26,7 +26,7 @@ struct HalfKickDriftArrays {
 
 // Grains [begin, end), or list[begin], ..., list[end - 1] when `list` is not null. Returns
 // the largest squared displacement from the reference positions among them.
-double half_kick_drift(const HalfKickDriftArrays& a, const std::uint32_t* list, std::int64_t begin, std::int64_t end,
-                  double half_dt, double dt);
+double half_kick_drift(const HalfKickDriftArrays& a, const std::uint32_t* list, std::int64_t begin,
+                       std::int64_t end, double half_dt, double dt);
 
 }  // namespace chainscope::sim

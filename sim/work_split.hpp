@@ -81,7 +81,8 @@ class WorkSplit {
  private:
   // Cut points fall on multiples of kAlign items (64 bytes of doubles), so that every range
   // starts on the alignment of its arrays. A vectorised loop over a range that starts on an
-  // odd item makes every 16-byte access straddle; on the benchmark VM that alone made a
+  // odd item makes its 16-byte accesses misaligned (one in four crosses a cache line); on
+  // the benchmark VM that alone made a
   // streaming loop 1.25x slower on the second thread (BM_StreamThreads, whose halves had
   // been cut at an odd item: docs/performance.md, section 6).
   static constexpr std::int64_t kAlign = 8;
