@@ -112,15 +112,17 @@ void alternate_thread_counts(benchmark::State& state, const std::string& unit, B
   // The calling thread on CPU `which` of the first two, the team's other thread on the
   // other one. (An idle OpenMP worker spins for a while after a region: left on the CPU of
   // a one-thread block, it would take turns with it.)
+  // A refused placement (a restricted cpuset, say) is counted: its blocks ran unpinned.
+  int refused = 0;
   const auto place = [&](int which) {
     if (pinned < 2) return;
-#pragma omp parallel num_threads(2)
+#pragma omp parallel num_threads(2) reduction(+ : refused)
     {
       const int t = omp_get_thread_num();
       cpu_set_t one;
       CPU_ZERO(&one);
       CPU_SET(cpus[static_cast<std::size_t>(t == 0 ? which : 1 - which)], &one);
-      sched_setaffinity(0, sizeof one, &one);
+      refused += sched_setaffinity(0, sizeof one, &one) != 0;
     }
   };
   block(1);
@@ -148,6 +150,9 @@ void alternate_thread_counts(benchmark::State& state, const std::string& unit, B
   state.counters["ceiling"] = one / ideal;
   state.counters["efficiency"] = ideal / median(two);
   state.counters["blocks"] = static_cast<double>(two.size());
+  state.counters["placements_refused"] = refused;
+  if (pinned < 2) state.SetLabel("fewer than 2 CPUs allowed: one-thread blocks not pinned");
+  if (refused > 0) state.SetLabel("some placements refused: per-CPU times are mixed");
 }
 
 // One iteration: a block of steps on 1 thread, then the same number on 2 threads; the
