@@ -8,27 +8,29 @@
 #include <cstdint>
 #include <vector>
 
+#include "sim/hot_array.hpp"
+
 namespace chainscope::sim {
 
 struct GrainStore {
   // hot
-  std::vector<double> x, y;      // centre, m
-  std::vector<double> vx, vy;    // centre velocity, m/s
-  std::vector<double> omega;     // angular velocity, rad/s
-  std::vector<double> fx, fy;    // total in-plane force of the last evaluation (contact + basal), N
-  std::vector<double> torque;    // N m
-  std::vector<double> cfx, cfy;  // contact force only, N
-  std::vector<std::uint8_t> held;  // 1 while static basal friction holds the grain
-  std::vector<std::uint8_t> asleep;  // 1 while the grain sleeps (SPEC 7): not integrated
-  std::vector<std::uint32_t> still_steps;  // consecutive steps the grain has been still
+  HotArray<double> x, y;      // centre, m
+  HotArray<double> vx, vy;    // centre velocity, m/s
+  HotArray<double> omega;     // angular velocity, rad/s
+  HotArray<double> fx, fy;    // total in-plane force of the last evaluation (contact + basal), N
+  HotArray<double> torque;    // N m
+  HotArray<double> cfx, cfy;  // contact force only, N
+  HotArray<std::uint8_t> held;  // 1 while static basal friction holds the grain
+  HotArray<std::uint8_t> asleep;  // 1 while the grain sleeps (SPEC 7): not integrated
+  HotArray<std::uint32_t> still_steps;  // consecutive steps the grain has been still
   // per-grain constants read in the hot loop
-  std::vector<double> radius;    // m
-  std::vector<double> inv_mass;  // 1/kg
-  std::vector<double> inv_inertia;  // 1/(kg m^2), I = m r^2 / 2
+  HotArray<double> radius;    // m
+  HotArray<double> inv_mass;  // 1/kg
+  HotArray<double> inv_inertia;  // 1/(kg m^2), I = m r^2 / 2
   // cold
-  std::vector<double> angle;     // rad
-  std::vector<double> mass;      // kg
-  std::vector<double> x_ref, y_ref;  // positions at the last neighbour-list build, m
+  HotArray<double> angle;     // rad
+  HotArray<double> mass;      // kg
+  HotArray<double> x_ref, y_ref;  // positions at the last neighbour-list build, m
 
   std::size_t size() const { return x.size(); }
 

@@ -5,13 +5,6 @@
 
 namespace chainscope::sim {
 
-namespace {
-
-template <class T>
-std::size_t bytes(const std::vector<T>& v) { return v.capacity() * sizeof(T); }
-
-}  // namespace
-
 bool NeighbourList::needs_rebuild(const GrainStore& grains, const IntruderState& intruder,
                                   double max_grain_disp2) const {
   if (builds_ == 0) return true;
@@ -201,13 +194,13 @@ void NeighbourList::build(GrainStore& g, const WallBox& walls, const IntruderSta
 std::size_t NeighbourList::memory_bytes() const {
   const auto& p = pairs_;
   const auto& b = boundary_;
-  return bytes(p.i) + bytes(p.j) + bytes(p.history) + bytes(p.touching) + bytes(p.r_star) + bytes(p.m_star) +
-         bytes(p.fx) + bytes(p.fy) + bytes(b.fx) + bytes(b.fy) + bytes(b.torque) + bytes(b.grain_begin) +
-         bytes(p.torque_i) + bytes(p.torque_j) + bytes(p.normal_force) + bytes(p.tangential_force) +
-         bytes(p.first_begin) + bytes(p.second_begin) + bytes(p.second_pair) + bytes(b.grain) +
-         bytes(b.other) + bytes(b.history) + bytes(b.touching) + bytes(b.normal_force) +
-         bytes(b.tangential_force) + bytes(cell_start_) + bytes(cell_grains_) + bytes(cell_of_) +
-         bytes(scratch_j_);
+  return allocated_bytes(p.i) + allocated_bytes(p.j) + allocated_bytes(p.history) + allocated_bytes(p.touching) + allocated_bytes(p.r_star) + allocated_bytes(p.m_star) +
+         allocated_bytes(p.fx) + allocated_bytes(p.fy) + allocated_bytes(b.fx) + allocated_bytes(b.fy) + allocated_bytes(b.torque) + allocated_bytes(b.grain_begin) +
+         allocated_bytes(p.torque_i) + allocated_bytes(p.torque_j) + allocated_bytes(p.normal_force) + allocated_bytes(p.tangential_force) +
+         allocated_bytes(p.first_begin) + allocated_bytes(p.second_begin) + allocated_bytes(p.second_pair) + allocated_bytes(b.grain) +
+         allocated_bytes(b.other) + allocated_bytes(b.history) + allocated_bytes(b.touching) + allocated_bytes(b.normal_force) +
+         allocated_bytes(b.tangential_force) + allocated_bytes(cell_start_) + allocated_bytes(cell_grains_) + allocated_bytes(cell_of_) +
+         allocated_bytes(scratch_j_);
 }
 
 }  // namespace chainscope::sim

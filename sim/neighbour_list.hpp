@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "sim/hot_array.hpp"
+
 #include "sim/contact_law.hpp"
 #include "sim/frame.hpp"
 #include "sim/grain_store.hpp"
@@ -16,30 +18,30 @@ namespace chainscope::sim {
 // Grain-grain candidates, sorted by (i, j) with i < j. Per-pair state and outputs of the
 // last force evaluation live here, so the force loop writes each pair's slot only.
 struct GrainPairs {
-  std::vector<std::uint32_t> i, j;
-  std::vector<ShearHistory> history;
-  std::vector<std::uint8_t> touching;
-  std::vector<double> r_star, m_star;  // effective radius (m) and mass (kg), fixed per pair
-  std::vector<double> fx, fy;          // contact force on i, N (j gets the opposite)
-  std::vector<double> torque_i, torque_j;  // N m
-  std::vector<float> normal_force, tangential_force;  // recorded on frame steps, N (force a on b)
+  HotArray<std::uint32_t> i, j;
+  HotArray<ShearHistory> history;
+  HotArray<std::uint8_t> touching;
+  HotArray<double> r_star, m_star;  // effective radius (m) and mass (kg), fixed per pair
+  HotArray<double> fx, fy;          // contact force on i, N (j gets the opposite)
+  HotArray<double> torque_i, torque_j;  // N m
+  HotArray<float> normal_force, tangential_force;  // recorded on frame steps, N (force a on b)
   // Gather index: pairs with i == g are [first_begin[g], first_begin[g+1]); pairs with
   // j == g are second_pair[k] for k in [second_begin[g], second_begin[g+1]).
-  std::vector<std::uint32_t> first_begin, second_begin, second_pair;
+  HotArray<std::uint32_t> first_begin, second_begin, second_pair;
   std::size_t size() const { return i.size(); }
 };
 
 // Grain-boundary candidates, sorted by (grain, other). other: a WallId (< 0) or the intruder's
 // body index.
 struct BoundaryPairs {
-  std::vector<std::uint32_t> grain;
-  std::vector<std::int32_t> other;
-  std::vector<ShearHistory> history;
-  std::vector<std::uint8_t> touching;
-  std::vector<double> fx, fy, torque;  // on the grain, N and N m
-  std::vector<float> normal_force, tangential_force;
+  HotArray<std::uint32_t> grain;
+  HotArray<std::int32_t> other;
+  HotArray<ShearHistory> history;
+  HotArray<std::uint8_t> touching;
+  HotArray<double> fx, fy, torque;  // on the grain, N and N m
+  HotArray<float> normal_force, tangential_force;
   // Pairs of grain g are [grain_begin[g], grain_begin[g+1]).
-  std::vector<std::uint32_t> grain_begin;
+  HotArray<std::uint32_t> grain_begin;
   std::size_t size() const { return grain.size(); }
 };
 

@@ -284,7 +284,7 @@ std::int64_t World::steps_in_one_region(std::int64_t steps, bool record_last, bo
       std::int64_t pb, pe;
       pair_split.range(tid, pair_count<true>(), pb, pe);
       pair_range<true>(pb, pe, record, slot.events, slot.blow);
-      const std::vector<std::uint32_t>& own = neighbours_.boundary().grain_begin;
+      const HotArray<std::uint32_t>& own = neighbours_.boundary().grain_begin;
       boundary_range(own[static_cast<std::size_t>(begin)], own[static_cast<std::size_t>(end)], record,
                      slot.boundary_events, slot.boundary_blow);
       pair_split.record(tid, omp_get_wtime() - start);
@@ -981,8 +981,8 @@ bool World::at_rest(double max_rim_speed) const {
 
 Bodies World::bodies() const {
   Bodies b;
-  b.radius = grains_.radius;
-  b.mass = grains_.mass;
+  b.radius.assign(grains_.radius.begin(), grains_.radius.end());
+  b.mass.assign(grains_.mass.begin(), grains_.mass.end());
   b.kind.assign(grains_.size(), static_cast<std::uint8_t>(BodyKind::kGrain));
   if (intruder_.present) {
     b.radius.push_back(intruder_.radius);
@@ -997,8 +997,8 @@ std::size_t World::memory_bytes() const {
   std::size_t total = 0;
   for (const auto* v : {&g.x, &g.y, &g.vx, &g.vy, &g.omega, &g.fx, &g.fy, &g.torque, &g.cfx, &g.cfy, &g.radius,
                         &g.inv_mass, &g.inv_inertia, &g.angle, &g.mass, &g.x_ref, &g.y_ref})
-    total += v->capacity() * sizeof(double);
-  total += g.held.capacity() + g.asleep.capacity() + g.still_steps.capacity() * sizeof(std::uint32_t);
+    total += allocated_bytes(*v);
+  total += allocated_bytes(g.held) + allocated_bytes(g.asleep) + allocated_bytes(g.still_steps);
   total += contacts_.capacity() * sizeof(std::uint32_t);
   total += (awake_.capacity() + active_.capacity() + active_pairs_.capacity() + active_boundary_.capacity()) *
                sizeof(std::uint32_t) + mark_.capacity() + in_awake_.capacity() + in_active_.capacity() + in_active_pair_.capacity() +

@@ -1,0 +1,55 @@
+// The storage of the arrays the step streams through (grains, pairs, boundary pairs): a
+// std::vector whose data start on a cache line and are followed by kGap bytes that nothing
+// uses. Measured on the 2-core benchmark VM (docs/performance.md, section 6, "Session 9"):
+//
+// - Alignment: the half kick's AVX2 loads are 32 bytes wide. From malloc an array starts 16
+//   bytes into a line, so every other load crossed a cache line; aligned, the one-thread
+//   kick of the base case takes 7.8 instead of 10.2 us a step.
+// - The gap: a thread streaming up to the end of its range of an array makes the hardware
+//   prefetcher fetch lines beyond it, up to about a page. Where the next array starts right
+//   there, those are the first lines of another thread's range, which that thread then has
+//   to take back before it can write them, in every step. With the gap those prefetches
+//   land on lines nobody writes. Inside an array, at the cut between two threads' ranges,
+//   the same happens and there is no room for a gap; a standalone loop like the kick showed
+//   it costs the second thread about 30 % of its time there.
+#pragma once
+#include <cstddef>
+#include <new>
+#include <type_traits>
+#include <vector>
+
+namespace chainscope::sim {
+
+template <class T>
+struct CacheLineAllocator {
+  using value_type = T;
+  static constexpr std::size_t kLine = 64;
+  static constexpr std::size_t kGap = 4096 + kLine;
+
+  CacheLineAllocator() = default;
+  template <class U>
+  CacheLineAllocator(const CacheLineAllocator<U>&) noexcept {}
+
+  T* allocate(std::size_t n) {
+    if (n > (static_cast<std::size_t>(-1) - kGap) / sizeof(T)) throw std::bad_array_new_length();
+    return static_cast<T*>(::operator new(n * sizeof(T) + kGap, std::align_val_t{kLine}));
+  }
+  void deallocate(T* p, std::size_t) noexcept { ::operator delete(p, std::align_val_t{kLine}); }
+
+  template <class U>
+  bool operator==(const CacheLineAllocator<U>&) const noexcept {
+    return true;
+  }
+};
+
+template <class T>
+using HotArray = std::vector<T, CacheLineAllocator<T>>;
+
+// Bytes a vector holds on the heap, a HotArray's gap included.
+template <class T, class A>
+std::size_t allocated_bytes(const std::vector<T, A>& v) {
+  const std::size_t gap = std::is_same_v<A, CacheLineAllocator<T>> && v.capacity() > 0 ? CacheLineAllocator<T>::kGap : 0;
+  return v.capacity() * sizeof(T) + gap;
+}
+
+}  // namespace chainscope::sim
