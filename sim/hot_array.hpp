@@ -4,7 +4,7 @@
 //
 // - Alignment: the half kick's AVX2 loads are 32 bytes wide. From malloc an array starts 16
 //   bytes into a line, so every other load crossed a cache line; aligned, the one-thread
-//   kick of the base case takes 7.8 instead of 10.2 us a step.
+//   kick of the base case takes 7.8-8.9 instead of 10.2-11.1 us a step.
 // - The gap: a thread streaming up to the end of its range of an array makes the hardware
 //   prefetcher fetch lines beyond it, up to about a page. Where the next array starts right
 //   there, those are the first lines of another thread's range, which that thread then has
