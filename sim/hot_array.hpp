@@ -12,6 +12,9 @@
 //   land on lines nobody writes. Inside an array, at the cut between two threads' ranges,
 //   the same happens and there is no room for a gap; a standalone loop like the kick showed
 //   it costs the second thread about 30 % of its time there.
+//
+// Arrays of fewer than kGapFrom items get no gap: the world runs loops that short on one
+// thread (World::parallel_min, 4,096 by default), and a small scene's state would double.
 #pragma once
 #include <cstddef>
 #include <new>
@@ -25,6 +28,8 @@ struct CacheLineAllocator {
   using value_type = T;
   static constexpr std::size_t kLine = 64;
   static constexpr std::size_t kGap = 4096 + kLine;
+  static constexpr std::size_t kGapFrom = 4096;  // items
+  static constexpr std::size_t gap(std::size_t n) { return n >= kGapFrom ? kGap : 0; }
 
   CacheLineAllocator() = default;
   template <class U>
@@ -32,7 +37,7 @@ struct CacheLineAllocator {
 
   T* allocate(std::size_t n) {
     if (n > (static_cast<std::size_t>(-1) - kGap) / sizeof(T)) throw std::bad_array_new_length();
-    return static_cast<T*>(::operator new(n * sizeof(T) + kGap, std::align_val_t{kLine}));
+    return static_cast<T*>(::operator new(n * sizeof(T) + gap(n), std::align_val_t{kLine}));
   }
   void deallocate(T* p, std::size_t) noexcept { ::operator delete(p, std::align_val_t{kLine}); }
 
@@ -48,7 +53,7 @@ using HotArray = std::vector<T, CacheLineAllocator<T>>;
 // Bytes a vector holds on the heap, a HotArray's gap included.
 template <class T, class A>
 std::size_t allocated_bytes(const std::vector<T, A>& v) {
-  const std::size_t gap = std::is_same_v<A, CacheLineAllocator<T>> && v.capacity() > 0 ? CacheLineAllocator<T>::kGap : 0;
+  const std::size_t gap = std::is_same_v<A, CacheLineAllocator<T>> ? CacheLineAllocator<T>::gap(v.capacity()) : 0;
   return v.capacity() * sizeof(T) + gap;
 }
 

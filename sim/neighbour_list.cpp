@@ -194,13 +194,19 @@ void NeighbourList::build(GrainStore& g, const WallBox& walls, const IntruderSta
 std::size_t NeighbourList::memory_bytes() const {
   const auto& p = pairs_;
   const auto& b = boundary_;
-  return allocated_bytes(p.i) + allocated_bytes(p.j) + allocated_bytes(p.history) + allocated_bytes(p.touching) + allocated_bytes(p.r_star) + allocated_bytes(p.m_star) +
-         allocated_bytes(p.fx) + allocated_bytes(p.fy) + allocated_bytes(b.fx) + allocated_bytes(b.fy) + allocated_bytes(b.torque) + allocated_bytes(b.grain_begin) +
-         allocated_bytes(p.torque_i) + allocated_bytes(p.torque_j) + allocated_bytes(p.normal_force) + allocated_bytes(p.tangential_force) +
-         allocated_bytes(p.first_begin) + allocated_bytes(p.second_begin) + allocated_bytes(p.second_pair) + allocated_bytes(b.grain) +
-         allocated_bytes(b.other) + allocated_bytes(b.history) + allocated_bytes(b.touching) + allocated_bytes(b.normal_force) +
-         allocated_bytes(b.tangential_force) + allocated_bytes(cell_start_) + allocated_bytes(cell_grains_) + allocated_bytes(cell_of_) +
-         allocated_bytes(scratch_j_);
+  std::size_t total = 0;
+  for (const std::size_t bytes :
+       {allocated_bytes(p.i), allocated_bytes(p.j), allocated_bytes(p.history), allocated_bytes(p.touching),
+        allocated_bytes(p.r_star), allocated_bytes(p.m_star), allocated_bytes(p.fx), allocated_bytes(p.fy),
+        allocated_bytes(p.torque_i), allocated_bytes(p.torque_j), allocated_bytes(p.normal_force),
+        allocated_bytes(p.tangential_force), allocated_bytes(p.first_begin), allocated_bytes(p.second_begin),
+        allocated_bytes(p.second_pair), allocated_bytes(b.grain), allocated_bytes(b.other), allocated_bytes(b.history),
+        allocated_bytes(b.touching), allocated_bytes(b.fx), allocated_bytes(b.fy), allocated_bytes(b.torque),
+        allocated_bytes(b.normal_force), allocated_bytes(b.tangential_force), allocated_bytes(b.grain_begin),
+        allocated_bytes(cell_start_), allocated_bytes(cell_grains_), allocated_bytes(cell_of_),
+        allocated_bytes(scratch_j_)})
+    total += bytes;
+  return total;
 }
 
 }  // namespace chainscope::sim

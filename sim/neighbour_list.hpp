@@ -7,11 +7,10 @@
 #include <cstdint>
 #include <vector>
 
-#include "sim/hot_array.hpp"
-
 #include "sim/contact_law.hpp"
 #include "sim/frame.hpp"
 #include "sim/grain_store.hpp"
+#include "sim/hot_array.hpp"
 
 namespace chainscope::sim {
 
