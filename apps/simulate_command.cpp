@@ -90,6 +90,9 @@ void run_simulate(const SimulateOptions& o) {
              s.mean_drag, info.intruder_floor_friction, s.mean_held_fraction);
   fmt::print("awake fraction {:.3f} ({} wake-ups{})\n", s.awake_fraction, s.wakes,
              scene.speed.sleep ? "" : "; sleeping off");
+  if (!scene.speed.frame_skip)
+    fmt::print("frame skip off: {} frames built on steps without a due frame and dropped ({} contacts in them)\n",
+               s.idle_frames, s.idle_frame_contacts);
   fmt::print("memory: {:.0f} bytes per grain (simulator state)\n",
              static_cast<double>(s.memory_bytes) / static_cast<double>(std::max<std::size_t>(1, s.grains)));
   fmt::print("run file: {}\n", out.string());

@@ -173,6 +173,7 @@ RunSummary Simulation::run(EventSink& sink, const ProgressFn& progress) {
   const double t_end = static_cast<double>(total_steps_) * dt_;
   const std::int64_t builds0 = w.neighbours().build_count();
   const std::int64_t awake0 = w.awake_grain_steps(), wakes0 = w.wake_count();
+  std::int64_t idle_frames = 0;
   std::size_t idle_contacts = 0;
   const auto t0 = Clock::now();
   // Steps go to the world in blocks that end at the next due frame or after kBlock steps
@@ -191,6 +192,7 @@ RunSummary Simulation::run(EventSink& sink, const ProgressFn& progress) {
       if (k + 1 == done && w.blow_up().detected) fail_blow_up();
       if (!frame_due && !scene_.speed.frame_skip) {
         const Frame unused = w.make_frame(frame_index);
+        ++idle_frames;
         idle_contacts += unused.contacts.size();
       }
       for (std::size_t e = first_event; e < r.events_end; ++e) bus.publish(w.events()[e]);
@@ -226,6 +228,7 @@ RunSummary Simulation::run(EventSink& sink, const ProgressFn& progress) {
   sum.awake_fraction = static_cast<double>(w.awake_grain_steps() - awake0) /
                        std::max(1.0, static_cast<double>(sum.steps) * static_cast<double>(sum.grains));
   sum.wakes = w.wake_count() - wakes0;
+  sum.idle_frames = idle_frames;
   sum.idle_frame_contacts = idle_contacts;
   sum.memory_bytes = w.memory_bytes();
   bus.on_finish();

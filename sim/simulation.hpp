@@ -35,8 +35,11 @@ struct RunSummary {
   double mean_held_fraction = 0.0;   // grains held by static friction, averaged over frames
   double awake_fraction = 1.0;       // integrated grain-steps over all grain-steps (1 without sleeping)
   std::int64_t wakes = 0;            // sleepers woken
+  // speed.frame_skip = false: frames built on steps no frame was due, and dropped, and the
+  // contacts they held
+  std::int64_t idle_frames = 0;
   std::size_t idle_frame_contacts = 0;
-  std::size_t memory_bytes = 0;      // simulator state at the end (grains, pairs, lists)  // speed.frame_skip = false: contacts in the frames built and dropped
+  std::size_t memory_bytes = 0;      // simulator state at the end (grains, pairs, lists)
 };
 
 struct PrepareSummary {

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -78,6 +79,25 @@ TEST_F(SimulateCli, RunsASmallSceneAndReportsTheSummary) {
   // 0.4 s of travel at 0.01 s a frame, plus the frame at t = 0.
   EXPECT_EQ(reader.frame_count(), 41u);
   EXPECT_FALSE(fs::exists(dir_ / "run.h5.part"));
+}
+
+TEST_F(SimulateCli, FrameSkipOffReportsTheFramesBuiltAndDropped) {
+  const auto scene = small_scene();
+  const Result on = run("simulate " + scene.string() + " -o " + (dir_ / "on.h5").string());
+  ASSERT_EQ(on.exit_code, 0) << on.err;
+  EXPECT_EQ(on.out.find("frame skip off"), std::string::npos) << on.out;
+  const Result r = run("simulate " + scene.string() + " --set speed.frame_skip=false -o " + (dir_ / "run.h5").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // Every step builds a frame; all but the due ones (every frame but the one at t = 0) are dropped.
+  long steps = 0, frames = 0, idle = 0;
+  const std::size_t done = r.out.find("done: ");
+  ASSERT_NE(done, std::string::npos) << r.out;
+  ASSERT_EQ(std::sscanf(r.out.c_str() + done, "done: %*[0-9] grains, %ld steps, %ld frames", &steps, &frames), 2) << r.out;
+  const std::size_t line = r.out.find("frame skip off: ");
+  ASSERT_NE(line, std::string::npos) << r.out;
+  ASSERT_EQ(std::sscanf(r.out.c_str() + line, "frame skip off: %ld frames", &idle), 1) << r.out;
+  EXPECT_EQ(frames, 41);
+  EXPECT_EQ(idle, steps - (frames - 1));
 }
 
 TEST_F(SimulateCli, BadKeyExitsOneAndLeavesTheOldFileAlone) {
