@@ -6,7 +6,7 @@ namespace chainscope::sim {
 
 namespace {
 
-template <bool All>
+template <bool All, bool Down>
 [[gnu::always_inline]] inline double kick_drift_loop(const HalfKickDriftArrays& a, const std::uint32_t* __restrict list,
                                                      std::int64_t begin, std::int64_t end, double h, double dt) {
   double* __restrict x = a.x;
@@ -23,8 +23,10 @@ template <bool All>
   const double* __restrict xr = a.x_ref;
   const double* __restrict yr = a.y_ref;
   double max_disp2 = 0.0;
+  const std::int64_t count = end - begin;
 #pragma omp simd reduction(max : max_disp2)
-  for (std::int64_t q = begin; q < end; ++q) {
+  for (std::int64_t i = 0; i < count; ++i) {
+    const std::int64_t q = Down ? end - 1 - i : begin + i;
     const std::int64_t k = All ? q : list[q];
     vx[k] += h * fx[k] * im[k];
     vy[k] += h * fy[k] * im[k];
@@ -46,9 +48,12 @@ template <bool All>
 // (-ffp-contract=off), so both variants give the same bits.
 __attribute__((target_clones("avx2", "default")))
 double half_kick_drift(const HalfKickDriftArrays& a, const std::uint32_t* list, std::int64_t begin,
-                       std::int64_t end, double half_dt, double dt) {
-  if (list == nullptr) return kick_drift_loop<true>(a, list, begin, end, half_dt, dt);
-  return kick_drift_loop<false>(a, list, begin, end, half_dt, dt);
+                       std::int64_t end, double half_dt, double dt, bool descending) {
+  if (list == nullptr)
+    return descending ? kick_drift_loop<true, true>(a, list, begin, end, half_dt, dt)
+                      : kick_drift_loop<true, false>(a, list, begin, end, half_dt, dt);
+  return descending ? kick_drift_loop<false, true>(a, list, begin, end, half_dt, dt)
+                    : kick_drift_loop<false, false>(a, list, begin, end, half_dt, dt);
 }
 
 }  // namespace chainscope::sim

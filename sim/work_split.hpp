@@ -77,6 +77,23 @@ class WorkSplit {
         if (s > floor) s -= deficit * s / rest;
   }
   double share(int t) const { return share_[static_cast<std::size_t>(t)]; }
+  // Walks thread t's range [begin, end) of a loop whose items are independent: calls
+  // body(b, e, descending) on its pieces. Every thread but the last walks the last
+  // kDownTail items of its range from the top down, so that at each cut both threads'
+  // streams start at the cut and move away from it. A stream that runs up to a cut makes
+  // the hardware prefetcher fetch lines past it, lines of the next thread, which that
+  // thread must then take back (a cache line takes 0.1-0.5 us to cross between the cores
+  // of the benchmark VM). Measured there (BM_StepThreads, docs/performance.md, section 6):
+  // the two-thread step 8 % faster with the down tail, and 1.43x the one-thread speed
+  // instead of 1.60x when both streams ran into the cut.
+  template <class Body>
+  static void walk(int t, int threads, std::int64_t begin, std::int64_t end, Body&& body) {
+    const std::int64_t tail = t + 1 < threads ? std::min(kDownTail, end - begin) : 0;
+    if (end - tail > begin) body(begin, end - tail, false);
+    if (tail > 0) body(end - tail, end, true);
+  }
+  // 512 items: 4 KB of each array of doubles.
+  static constexpr std::int64_t kDownTail = 512;
 
  private:
   // Cut points fall on multiples of kAlign items (64 bytes of doubles), so that every range

@@ -135,7 +135,7 @@ void World::initialize(bool record) {
 }
 
 template <bool All>
-double World::kick_range(std::int64_t begin, std::int64_t end) {
+double World::kick_range(int tid, int threads, std::int64_t begin, std::int64_t end) {
   GrainStore& g = grains_;
   const HalfKickDriftArrays arrays{.x = g.x.data(),
                                    .y = g.y.data(),
@@ -150,7 +150,11 @@ double World::kick_range(std::int64_t begin, std::int64_t end) {
                                    .inv_inertia = g.inv_inertia.data(),
                                    .x_ref = g.x_ref.data(),
                                    .y_ref = g.y_ref.data()};
-  return half_kick_drift(arrays, All ? nullptr : awake_.data(), begin, end, 0.5 * dt_, dt_);
+  double max_disp2 = 0.0;
+  WorkSplit::walk(tid, threads, begin, end, [&](std::int64_t b, std::int64_t e, bool down) {
+    max_disp2 = std::max(max_disp2, half_kick_drift(arrays, All ? nullptr : awake_.data(), b, e, 0.5 * dt_, dt_, down));
+  });
+  return max_disp2;
 }
 
 template <bool All>
@@ -159,7 +163,7 @@ double World::kick_drift() {
   const int threads = thread_count(n);
   reserve_thread_slots(threads);
   split_loop(split_[kGrainSplit], threads, n, [&](int tid, std::int64_t begin, std::int64_t end) {
-    slots_[static_cast<std::size_t>(tid)].max_disp2 = kick_range<All>(begin, end);
+    slots_[static_cast<std::size_t>(tid)].max_disp2 = kick_range<All>(tid, threads, begin, end);
   });
   const double max_disp2 = largest_displacement2(threads);
   // Sleeping free spinners turn on: the same update as an awake held grain with no torque.
@@ -240,7 +244,7 @@ std::int64_t World::steps_in_one_region(std::int64_t steps, bool record_last, bo
     // and kick, and on thread 0 the gathering and the bookkeeping too.
     double start = omp_get_wtime();
     grain_split.range(tid, n, begin, end);
-    slot.max_disp2 = kick_range<true>(begin, end);
+    slot.max_disp2 = kick_range<true>(tid, threads, begin, end);
     for (std::int64_t s = 0; s < steps; ++s) {
       const bool record = record_last && s + 1 == steps;
       if (tid == 0) {
@@ -306,12 +310,12 @@ std::int64_t World::steps_in_one_region(std::int64_t steps, bool record_last, bo
       }
       grain_split.range(tid, n, begin, end);
       std::int64_t woke = 0;  // nobody sleeps here
-      slot.bad = finish_range<true>(begin, end, h, woke);
+      slot.bad = finish_range<true>(tid, threads, begin, end, h, woke);
       if (blew || s + 1 == steps) {
         grain_split.record(tid, omp_get_wtime() - start);
         break;
       }
-      slot.max_disp2 = kick_range<true>(begin, end);
+      slot.max_disp2 = kick_range<true>(tid, threads, begin, end);
     }
   }
   grain_split.finish();
@@ -625,7 +629,16 @@ void World::finish(double h) {
 // tests). Returns the lowest grain with a non-finite state (or the largest int64); adds
 // the sleepers that woke to `woke`.
 template <bool All>
-std::int64_t World::finish_range(std::int64_t begin, std::int64_t end, double h, std::int64_t& woke) {
+std::int64_t World::finish_range(int tid, int threads, std::int64_t begin, std::int64_t end, double h, std::int64_t& woke) {
+  std::int64_t bad = std::numeric_limits<std::int64_t>::max();
+  WorkSplit::walk(tid, threads, begin, end, [&](std::int64_t b, std::int64_t e, bool down) {
+    bad = std::min(bad, down ? finish_piece<All, true>(b, e, h, woke) : finish_piece<All, false>(b, e, h, woke));
+  });
+  return bad;
+}
+
+template <bool All, bool Down>
+std::int64_t World::finish_piece(std::int64_t begin, std::int64_t end, double h, std::int64_t& woke) {
   GrainStore& g = grains_;
   const GrainPairs& p = neighbours_.pairs();
   const BoundaryPairs& bp = neighbours_.boundary();
@@ -664,7 +677,8 @@ std::int64_t World::finish_range(std::int64_t begin, std::int64_t end, double h,
   std::uint8_t* __restrict held_flag = g.held.data();
   std::uint8_t* __restrict asleep = g.asleep.data();
   std::uint32_t* __restrict still_steps = g.still_steps.data();
-  for (std::int64_t q = begin; q < end; ++q) {
+  for (std::int64_t i = 0; i < end - begin; ++i) {
+    const std::int64_t q = Down ? end - 1 - i : begin + i;
     const std::int64_t k = All ? q : list[q];
     // Gather in a fixed order: pairs where the grain is first, then second, then boundaries.
     // Sleeping pairs keep the forces they had when they fell asleep.
@@ -741,7 +755,7 @@ void World::finish_step(double h) {
   split_loop(split_[kGrainSplit], threads, n, [&](int tid, std::int64_t begin, std::int64_t end) {
     const auto t = static_cast<std::size_t>(tid);
     slots_[t].woke = 0;
-    slots_[t].bad = finish_range<All>(begin, end, h, slots_[t].woke);
+    slots_[t].bad = finish_range<All>(tid, threads, begin, end, h, slots_[t].woke);
   });
   std::int64_t woke = 0;
   for (int t = 0; t < threads; ++t) woke += slots_[static_cast<std::size_t>(t)].woke;

@@ -122,8 +122,10 @@ class World {
   // pairs when All, else the index lists of what is awake) and is called by one thread;
   // the wrappers run one parallel region per loop; steps_in_one_region runs whole steps
   // of an all-awake world in a single region (two barriers a step instead of three regions).
+  // The grain loops take the thread's number and the team's size: they walk the range as
+  // WorkSplit::walk says.
   template <bool All>
-  double kick_range(std::int64_t begin, std::int64_t end);
+  double kick_range(int tid, int threads, std::int64_t begin, std::int64_t end);
   template <bool All>
   double kick_drift();
   template <bool All>
@@ -142,7 +144,10 @@ class World {
   void boundary_range(std::size_t begin, std::size_t end, bool record, std::vector<ContactEvent>& events, BlowUp& blow);
   void sum_drag();
   template <bool All>
-  std::int64_t finish_range(std::int64_t begin, std::int64_t end, double half_dt, std::int64_t& woke);
+  std::int64_t finish_range(int tid, int threads, std::int64_t begin, std::int64_t end, double half_dt, std::int64_t& woke);
+  // One piece of a finish range, walked down when Down.
+  template <bool All, bool Down>
+  std::int64_t finish_piece(std::int64_t begin, std::int64_t end, double half_dt, std::int64_t& woke);
   template <bool All>
   void finish_step(double half_dt);
   void finish(double half_dt);

@@ -94,6 +94,30 @@ TEST(HalfKickDrift, AnIndexListUpdatesOnlyItsGrains) {
   EXPECT_TRUE(same_bits(got, want));
 }
 
+TEST(HalfKickDrift, WalkingDownGivesTheSameBitsAsWalkingUp) {
+  // A thread of a team walks the end of its range down (WorkSplit::walk); the order must not
+  // matter, neither over a range nor through an index list.
+  const double dt = 3.2e-6, h = 0.5 * dt;
+  Grains up(4003, 5), down(4003, 5), scalar(4003, 5);
+  const double got_up = sim::half_kick_drift(up.arrays(), nullptr, 5, 3998, h, dt, false);
+  const double got_down = sim::half_kick_drift(down.arrays(), nullptr, 5, 3998, h, dt, true);
+  double want = 0.0;
+  for (std::size_t k = 5; k < 3998; ++k) want = std::max(want, scalar.step_one(k, h, dt));
+  expect_same(down, scalar);
+  expect_same(down, up);
+  EXPECT_TRUE(same_bits(got_down, want));
+  EXPECT_TRUE(same_bits(got_up, want));
+
+  Grains listed(5000, 13), listed_scalar(5000, 13);
+  std::vector<std::uint32_t> list;
+  for (std::uint32_t k = 2; k < 5000; k += 2) list.push_back(k);
+  const double got = sim::half_kick_drift(listed.arrays(), list.data(), 3, static_cast<std::int64_t>(list.size()) - 1, h, dt, true);
+  double want_listed = 0.0;
+  for (std::size_t q = 3; q + 1 < list.size(); ++q) want_listed = std::max(want_listed, listed_scalar.step_one(list[q], h, dt));
+  expect_same(listed, listed_scalar);  // list[0..2], the last listed grain and the unlisted ones are untouched
+  EXPECT_TRUE(same_bits(got, want_listed));
+}
+
 TEST(HalfKickDrift, AHeldGrainDoesNotMove) {
   Grains g(64, 3);
   const double x = g.x[10], y = g.y[10];  // grain 10 is held: v = F = 0

@@ -103,3 +103,29 @@ TEST(WorkSplit, ASerialCallTakesEverythingAndKeepsTheLearnedShares) {
   EXPECT_EQ(b, 1200);
   EXPECT_EQ(e, 1600);
 }
+
+TEST(WorkSplit, EveryThreadButTheLastWalksTheEndOfItsRangeDown) {
+  struct Piece {
+    std::int64_t begin, end;
+    bool down;
+    bool operator==(const Piece&) const = default;
+  };
+  const auto pieces = [](int t, int threads, std::int64_t begin, std::int64_t end) {
+    std::vector<Piece> got;
+    WorkSplit::walk(t, threads, begin, end, [&](std::int64_t b, std::int64_t e, bool down) { got.push_back({b, e, down}); });
+    return got;
+  };
+  const std::int64_t tail = WorkSplit::kDownTail;
+  // Alone, a thread has no cut to walk away from.
+  EXPECT_EQ(pieces(0, 1, 0, 5000), (std::vector<Piece>{{0, 5000, false}}));
+  // Two threads: thread 0 walks up to the tail and the tail down; thread 1 walks up from the cut.
+  EXPECT_EQ(pieces(0, 2, 0, 2000), (std::vector<Piece>{{0, 2000 - tail, false}, {2000 - tail, 2000, true}}));
+  EXPECT_EQ(pieces(1, 2, 2000, 5000), (std::vector<Piece>{{2000, 5000, false}}));
+  // A range no longer than the tail is walked down whole; an empty one not at all.
+  EXPECT_EQ(pieces(0, 2, 100, 100 + tail), (std::vector<Piece>{{100, 100 + tail, true}}));
+  EXPECT_EQ(pieces(1, 4, 100, 300), (std::vector<Piece>{{100, 300, true}}));
+  EXPECT_TRUE(pieces(0, 2, 7, 7).empty());
+  // Four threads: every cut has a down tail below it, the last range none.
+  EXPECT_EQ(pieces(2, 4, 4000, 6000).back(), (Piece{6000 - tail, 6000, true}));
+  EXPECT_EQ(pieces(3, 4, 6000, 8000), (std::vector<Piece>{{6000, 8000, false}}));
+}
