@@ -281,10 +281,7 @@ std::int64_t World::steps_in_one_region(std::int64_t steps, bool record_last, bo
       // boundary pairs made it read, in every step, the lines the other thread writes in its
       // kick: that thread's kick took 1.3x longer, measured.)
       start = omp_get_wtime();
-      slot.events.clear();
-      slot.blow.detected = false;
-      slot.boundary_events.clear();
-      slot.boundary_blow.detected = false;
+      slot.clear_pair_output();
       std::int64_t pb, pe;
       pair_split.range(tid, pair_count<true>(), pb, pe);
       pair_range<true>(pb, pe, record, slot.events, slot.blow);
@@ -503,11 +500,7 @@ void World::reserve_thread_slots(int threads) {
 void World::clear_pair_output(int threads) {
   reserve_thread_slots(threads);
   for (int t = 0; t < threads; ++t) {
-    ThreadSlot& slot = slots_[static_cast<std::size_t>(t)];
-    slot.events.clear();
-    slot.blow.detected = false;
-    slot.boundary_events.clear();
-    slot.boundary_blow.detected = false;
+    slots_[static_cast<std::size_t>(t)].clear_pair_output();
   }
 }
 

@@ -250,6 +250,14 @@ class World {
     double max_disp2 = 0.0;  // largest grain displacement^2 of the thread's kick range
     std::int64_t bad = 0;    // lowest non-finite grain of the thread's finish range
     std::int64_t woke = 0;   // sleepers woken in the thread's finish range
+    // Empties the pair outputs, writing only what is not empty already: then in a step
+    // without events the lines that the other threads read stay in every cache.
+    void clear_pair_output() {
+      if (!events.empty()) events.clear();
+      if (blow.detected) blow.detected = false;
+      if (!boundary_events.empty()) boundary_events.clear();
+      if (boundary_blow.detected) boundary_blow.detected = false;
+    }
   };
   std::vector<ThreadSlot> slots_;
   std::vector<ContactLanes> lanes_;  // the pair loop's contact lanes, one block per thread
