@@ -26,7 +26,7 @@ struct HalfKickDriftArrays {
 
 // Grains [begin, end), or list[begin], ..., list[end - 1] when `list` is not null, walked
 // from end - 1 down to begin when `descending` (each grain is updated on its own, so the
-// order changes no bit; see WorkSplit::descending for why a thread walks down). Returns
+// order changes no bit; see WorkSplit::walk for why a thread walks down). Returns
 // the largest squared displacement from the reference positions among them.
 double half_kick_drift(const HalfKickDriftArrays& a, const std::uint32_t* list, std::int64_t begin,
                        std::int64_t end, double half_dt, double dt, bool descending = false);

@@ -83,9 +83,10 @@ class WorkSplit {
   // streams start at the cut and move away from it. A stream that runs up to a cut makes
   // the hardware prefetcher fetch lines past it, lines of the next thread, which that
   // thread must then take back (a cache line takes 0.1-0.5 us to cross between the cores
-  // of the benchmark VM). Measured there (BM_StepThreads, docs/performance.md, section 6):
-  // the two-thread step 8 % faster with the down tail, and 1.43x the one-thread speed
-  // instead of 1.60x when both streams ran into the cut.
+  // of the benchmark VM). Measured there (BM_StepThreads, docs/performance.md, section 6,
+  // "Session 10"): the two-thread step of the relaxed base-case packing 7 % faster with the
+  // down tail, and 11-13 % slower than with no tail when both streams ran into the cut. On
+  // a dense packing, whose finish gathers forces for every grain, it is about 3 % slower.
   template <class Body>
   static void walk(int t, int threads, std::int64_t begin, std::int64_t end, Body&& body) {
     const std::int64_t tail = t + 1 < threads ? std::min(kDownTail, end - begin) : 0;
