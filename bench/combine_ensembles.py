@@ -3,7 +3,7 @@
 (disjoint seed ranges, e.g. one per core) into one paired ensemble summary: the same
 statistics and bars as the summary bench prints (apps/bench_command.cpp), over every seed.
 
-    python3 bench/combine_ensembles.py bench/results/vm-ensemble-a.csv bench/results/vm-ensemble-b.csv
+    python3 bench/combine_ensembles.py bench/results/cpp-2core-ensemble-a.csv bench/results/cpp-2core-ensemble-b.csv
 
 A seed must appear once, with its reference and its "all skips" row; anything else is an
 error (exit 1) naming the file and the seed.
