@@ -112,8 +112,8 @@ void draw(const std::filesystem::path& path, const std::vector<BenchResult>& rs)
 }
 
 // The ensemble summary: paired differences (skips - reference over seeds) against the
-// issue's bars: <F_D> within 2 % or one standard error of the reference mean, whichever is
-// larger; <Z> and <rho> within 0.01.
+// accuracy bars (docs/performance.md, section 2.3): <F_D> within 2 % or one standard error
+// of the reference mean, whichever is larger; <Z> and <rho> within 0.01.
 void summarise_ensemble(const std::filesystem::path& path, const std::string& machine, const std::vector<BenchResult>& rs) {
   struct Observable {
     const char* name;

@@ -1,10 +1,10 @@
-// `chainscope bench` (SPEC 7, issue "run time against error"): one fixed benchmark scene
-// run as a reference with every skip off at the study's dt, then variants (each skip on,
-// all skips on, thread counts, dt x2, x3, x6 and "auto"). Every run starts from the same
-// relaxed packing, writes a real run file and feeds the in-situ analyses (fabric, drag,
-// chains); the suite reports wall time, ns per grain-step, awake fraction, rebuilds and
-// the errors of <F_D>, <Z>, <rho> (ROI, all contacts), <L>/d_g and the chain breaks
-// against the reference, also in units of the reference's standard error.
+// `chainscope bench` (docs/performance.md, section 3; docs/cli.md, section 9): one fixed
+// benchmark scene run as a reference with every skip off at the study's dt, then variants
+// (each skip on, all skips on, thread counts, dt x2, x3, x6 and "auto"). Every run starts
+// from the same relaxed packing, writes a real run file and feeds the in-situ analyses
+// (fabric, drag, chains); the suite reports wall time, ns per grain-step, awake fraction,
+// rebuilds and the errors of <F_D>, <Z>, <rho> (ROI, all contacts), <L>/d_g and the chain
+// breaks against the reference, also in units of the reference's standard error.
 #pragma once
 #include <cstdint>
 #include <filesystem>

@@ -1,9 +1,9 @@
-// The chain report (SPEC 5, "Report files"): bearing chains from the intruder tracked over
+// The chain report (docs/chains.md, section 2): bearing chains from the intruder tracked over
 // the run, their breaks, creep of their labelled grains and F_D around the breaks. One
 // event sink, the same in-situ (`simulate --analyze chains`) and offline
 // (`track-chains run.h5`): it reads only the stream's Frame, DragSample and RunInfo, so
 // both give the same files byte for byte. At the end it writes DIR/chains/:
-//   chains.csv, creep.csv, creep_mean.csv       (SPEC columns, then extra ones)
+//   chains.csv, creep.csv, creep_mean.csv       (the stable columns, then extra ones)
 //   creep_extent.csv, breaks.csv, drag_breaks.csv
 //   figures (PNG) next to the CSV they are drawn from, and prints a summary on stdout.
 #pragma once

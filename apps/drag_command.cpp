@@ -1,4 +1,5 @@
-// chainscope drag run.h5 [-o DIR]: drag on the intruder (SPEC 5; apps/report_drag.hpp).
+// chainscope drag run.h5 [-o DIR]: drag on the intruder (docs/analyses.md, section 8;
+// apps/report_drag.hpp).
 #include <fmt/core.h>
 
 #include <filesystem>

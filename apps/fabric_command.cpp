@@ -1,4 +1,5 @@
-// chainscope fabric run.h5 [-o DIR]: regional fabric report (SPEC 5; apps/report_fabric.hpp).
+// chainscope fabric run.h5 [-o DIR]: regional fabric report (docs/analyses.md, sections 3-7;
+// apps/report_fabric.hpp).
 #include <fmt/core.h>
 
 #include <cstdio>

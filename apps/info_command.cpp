@@ -1,4 +1,5 @@
-// chainscope info RUN.h5 [--scene]: a readable summary of a run file (SPEC 4, docs/run_file.md).
+// chainscope info RUN.h5 [--scene]: a readable summary of a run file (docs/run_file.md;
+// docs/cli.md, section 4).
 #include <fmt/core.h>
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// The drag report (SPEC 5, "Report files"): an EventSink writing
+// The drag report (docs/analyses.md, sections 8 and 10): an EventSink writing
 //   DIR/drag/drag.csv          time, fx, fy, magnitude, force_max   (every drag sample)
 //   DIR/drag/drag_summary.csv  window_start, window_end, mean, stderr, std, max,
 //                              intruder_floor_friction, samples

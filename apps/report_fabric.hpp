@@ -1,5 +1,5 @@
-// The fabric report (SPEC 5, "Report files"): an EventSink that, for every analysed frame,
-// builds the contact graph and writes
+// The fabric report (docs/analyses.md, section 10): an EventSink that, for every analysed
+// frame, builds the contact graph and writes
 //   DIR/fabric/fabric.csv        time, network, region, n, z, rho, r1, r2, angle_deg
 //   DIR/fabric/chain_length.csv  time, length, length_over_dg, grains
 //   DIR/fabric/cavity.csv        time, area, area_over_intruder, length, cells

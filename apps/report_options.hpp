@@ -1,4 +1,4 @@
-// Options shared by the analysis reports (issue 3, point 7) and their command-line form:
+// Options shared by the analysis reports (docs/cli.md, sections 5-8) and their command-line form:
 //   --stride N          analyse every N-th frame (frame index a multiple of N)
 //   --window T0:T1      time window of the averages, s (either side may be empty: open)
 //   --regions NxM       region grid, N columns by M rows (default 3x3)

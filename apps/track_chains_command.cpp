@@ -1,5 +1,5 @@
 // chainscope track-chains run.h5 [-o DIR]: bearing chains from the intruder, their breaks
-// and the creep of their labelled grains (SPEC 5; apps/chains_report.hpp).
+// and the creep of their labelled grains (docs/chains.md; apps/chains_report.hpp).
 #include <fmt/core.h>
 
 #include <cstdio>

@@ -1,11 +1,11 @@
 // Google Benchmark of the simulator kernel: one full velocity-Verlet step of the relaxed
 // base-case packing (about 7,900 grains at phi = 0.76, dt = 3.2e-6 s). BM_Step integrates
-// every grain (sleeping off: the "full integration" of the bars); BM_StepSleeping
+// every grain (sleeping off: full integration); BM_StepSleeping
 // is the same with the default skips, after the packing has fallen asleep, so it measures
 // what a resting region costs. BM_StepThreads measures the two-thread speed-up of BM_Step
 // (/200/0) and of the same steps as the simulator takes them, a block at a time (/200/1),
 // on one world that alternates blocks of steps on 1 and 2 threads, so that the machine's
-// drift (on a shared VM the cores' speeds move minute to minute) hits both counts alike;
+// drift (on a shared machine the cores' speeds move minute to minute) hits both counts alike;
 // it reports the medians over blocks and their ratio, with the one-thread blocks pinned to
 // each core in turn (see alternate_thread_counts). BM_StreamThreads is a loop with no
 // dependence between threads and no barrier inside a block (y += c x over two arrays,
@@ -93,15 +93,15 @@ std::vector<int> allowed_cpus(const cpu_set_t& set) {
 // over the iterations (counter names end in `unit`).
 //
 // The one-thread blocks are pinned to the first two allowed CPUs in turn (the two-thread
-// blocks to both): on the shared VM of this project one core has run the same code up to
-// 1.5x slower than the other for hours, so an unpinned one-thread block measures whichever
-// core the OS chose. Reported: the median on each CPU (_1_thread_cpuA, _1_thread_cpuB),
-// their mean (_1_thread: one thread on an average core), the two-thread median,
-// ratio_of_medians (the mean core's time over the two-thread time), median_ratio (the
-// same per iteration), and against perfect scaling, whose time is ideal = 1 / (1/tA +
-// 1/tB) (both cores busy, the work split in proportion to their speeds, nothing lost to
-// sharing): ceiling = _1_thread / ideal (2.0 for equal cores) and efficiency = ideal /
-// _2_threads.
+// blocks to both): on the shared benchmark machine one core runs the same code up to 1.5x
+// slower than the other (docs/performance.md, section 5.1), so an unpinned one-thread
+// block measures whichever core the OS chose. Reported: the median on each CPU
+// (_1_thread_cpuA, _1_thread_cpuB), their mean (_1_thread: one thread on an average core),
+// the two-thread median, ratio_of_medians (the mean core's time over the two-thread time),
+// median_ratio (the same per iteration), and against perfect scaling, whose time is
+// ideal = 1 / (1/tA + 1/tB) (both cores busy, the work split in proportion to their
+// speeds, nothing lost to sharing): ceiling = _1_thread / ideal (2.0 for equal cores) and
+// efficiency = ideal / _2_threads.
 template <class Block>
 void alternate_thread_counts(benchmark::State& state, const std::string& unit, Block&& block) {
   cpu_set_t all;
@@ -194,7 +194,7 @@ void BM_StreamThreads(benchmark::State& state) {
     {
       const auto t = static_cast<std::size_t>(omp_get_thread_num());
       // Cut on multiples of 8 items, as WorkSplit does: a half that starts on an odd item
-      // is off the 16-byte alignment, which alone cost the second thread 1.25x here.
+      // is off the 16-byte alignment, which alone costs that thread about 1.25x.
       const std::size_t begin = n * t / static_cast<std::size_t>(threads) / 8 * 8;
       const std::size_t end = t + 1 == static_cast<std::size_t>(threads) ? n : n * (t + 1) / static_cast<std::size_t>(threads) / 8 * 8;
       for (int k = 0; k < passes; ++k) {

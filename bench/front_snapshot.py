@@ -1,13 +1,14 @@
 #!/usr/bin/env python3
-"""A grain file (grains.file, SPEC 3) from one frame of a run file, for benchmarking a phase of a run.
+"""A grain file (grains.file, docs/scene.md, section 4) from one frame of a run file, for
+benchmarking a phase of a run.
 
     python3 bench/front_snapshot.py RUN.h5 FRAME OUT.csv
 
 Writes the grains' centres, radii, velocities and angular velocities of frame FRAME
 (float32 in the run file, so the packing is that frame to about 1e-7 relative) and prints
 the `--set` options that continue the run from there: the intruder at its position in
-that frame, the rest of the scene as in the run. docs/performance.md uses frame 8000 of the
-base case (t = 80 s, the compacted front) with run.duration = 0.5.
+that frame, the rest of the scene as in the run. docs/performance.md, section 4.2, uses frame 80
+of the base case run to t = 80 s with a frame a second (the compacted front).
 Needs h5py (Debian: python3-h5py). Refuses to overwrite OUT.csv.
 """
 import os

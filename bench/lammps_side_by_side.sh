@@ -39,17 +39,18 @@ echo "$grains grains"
 echo "== 2. checks of the LAMMPS models (bench/lammps/in.headon, r = 2 mm grains at 0.1 m/s)"
 cd "$work"
 check() { lmp -in "$here/lammps/in.headon" -var e "$1" -var Ew "$2" 2>&1 | grep -E '^(HEADON|WALL)'; }
-echo "asking damping tsuji for 0.3 (SPEC's grain-grain e):"
+echo "asking damping tsuji for 0.3 (the grain-grain e):"
 check 0.3 2.93e6 | grep HEADON
 echo "with the parameter 0.158 used here (target e = 0.300):"
 out=$(check 0.158 2.93e6)
 echo "$out"
-# Hertz, undamped: delta_max = (15 m v^2 / (16 E* sqrt(R)))^(2/5), SPEC's polyurethane-glass E*.
+# Hertz, undamped: delta_max = (15 m v^2 / (16 E* sqrt(R)))^(2/5), with the polyurethane-glass
+# E* of docs/physics.md, section 2.1.
 awk -v m=5.14719e-05 -v v=0.1 -v E=5.5196e6 -v R=0.002 'BEGIN {
   printf "Hertz largest wall overlap for E* = %.4g Pa: %.4g m (the damped one is a little smaller)\n", E,
          exp(0.4 * log(15 * m * v * v / (16 * E * sqrt(R)))) }'
 echo "(the wall's Young modulus 2.93e6 Pa is what gives that E* in this version; E = 5.52e6 Pa gives a"
-echo " wall about 1.9 times too stiff, the peers' README reports E/(2(1-nu)) for the 2021 release)"
+echo " wall about 1.9 times too stiff)"
 
 echo "== 3. timing: $steps steps at dt = $dt s, $rounds rounds interleaved, 1 core each"
 lmp_ns=()

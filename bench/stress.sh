@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# Stress tests of numerical stability and scaling (issue "run time against error", item 6;
-# the report is docs/performance.md). Each case runs `chainscope simulate` on the base case
-# with overrides and prints one line: exit code (0 ok, 2 blow-up detected), wall time, ns
-# per grain-step, awake fraction, mean drag and, on a blow-up, chainscope's message.
+# Stress tests of numerical stability and scaling (docs/performance.md, section 4.4; the
+# figures are in bench/results/cpp-2core-stress-*.csv). Each case runs `chainscope simulate`
+# on the base case with overrides and prints one line: exit code (0 ok, 2 blow-up detected),
+# wall time, ns per grain-step, awake fraction, mean drag and, on a blow-up, chainscope's
+# message.
 #
 #   bash bench/stress.sh [all|ladder|cases|scaling]     (default all; about 15 minutes)
 # Needs a release build (scripts/build.sh).

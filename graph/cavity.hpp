@@ -1,12 +1,12 @@
-// Cavity behind the intruder (SPEC 5). The cell is sampled on a square grid of spacing
-// h = d_s / 2 (d_s the scene's small grain diameter); a grid cell is empty if its centre is
-// inside no grain and not inside the intruder. The cavity is the 4-connected set of empty
-// cells reached from the empty cells touching the intruder's downstream half: those whose
-// centre is within r_int + h of the intruder's centre and not ahead of it along the motion
-// (downstream = behind the intruder, -x for the reference motion along +x; regions I, IV,
-// VII). Reported: its area (cells * h^2), area over the intruder's area pi r_int^2, and its
-// length, the extent of its cells along the motion (max - min of the cell-centre
-// projections, plus h).
+// Cavity behind the intruder (docs/analyses.md, section 7). The cell is sampled on a square
+// grid of spacing h = d_s / 2 (d_s the scene's small grain diameter); a grid cell is empty
+// if its centre is inside no grain and not inside the intruder. The cavity is the
+// 4-connected set of empty cells reached from the empty cells touching the intruder's
+// downstream half: those whose centre is within r_int + h of the intruder's centre and not
+// ahead of it along the motion (downstream = behind the intruder, -x for the reference
+// motion along +x; regions I, IV, VII). Reported: its area (cells * h^2), area over the
+// intruder's area pi r_int^2, and its length, the extent of its cells along the motion
+// (max - min of the cell-centre projections, plus h).
 #pragma once
 #include <cstdint>
 #include <vector>

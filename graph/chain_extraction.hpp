@@ -1,11 +1,11 @@
-// Bearing chains rooted at the intruder (SPEC 5). From each bearing contact of the
-// intruder with a grain g1, walk greedily: at grain g_k take the strongest bearing link to
-// a grain not yet in the path whose direction turns by at most theta_max from the previous
-// link's direction (for g1 the previous direction is intruder centre -> g1). Labels 1..n
-// from the intruder outwards. Walls and the intruder are never chain grains.
-// A chain is a path with n >= n_min; it reaches a wall if one of its grains has a contact
-// (any force) with a wall in that frame.
-// Which contacts are bearing is ContactGraph's rule (graph/network.hpp): written once.
+// Bearing chains rooted at the intruder (docs/chains.md, section 1.2). From each bearing
+// contact of the intruder with a grain g1, walk greedily: at grain g_k take the strongest
+// bearing link to a grain not yet in the path whose direction turns by at most theta_max
+// from the previous link's direction (for g1 the previous direction is intruder centre ->
+// g1). Labels 1..n from the intruder outwards. Walls and the intruder are never chain
+// grains. A chain is a path with n >= n_min; it reaches a wall if one of its grains has a
+// contact (any force) with a wall in that frame. Which contacts are bearing is
+// ContactGraph's rule (graph/network.hpp): written once.
 #pragma once
 #include <cstdint>
 #include <vector>

@@ -1,7 +1,7 @@
-// Chain length L(t) (SPEC 5): the largest distance from the intruder's centre to the
-// centre of a grain of the bearing component attached to the intruder (ContactGraph,
-// walls not traversed), reported also as L / d_g with d_g the mean of the scene's two
-// grain diameters. L = 0 when the intruder has no bearing contact.
+// Chain length L(t) (docs/analyses.md, section 6): the largest distance from the intruder's
+// centre to the centre of a grain of the bearing component attached to the intruder
+// (ContactGraph, walls not traversed), reported also as L / d_g with d_g the mean of the
+// scene's two grain diameters. L = 0 when the intruder has no bearing contact.
 #pragma once
 #include <cstddef>
 

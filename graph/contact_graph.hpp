@@ -1,10 +1,10 @@
-// The contact graph of one frame (SPEC 5) as a Boost.Graph adjacency_list: one vertex per
-// body (grains 0..N-1, the intruder at N) plus four wall vertices (left, right, bottom,
-// top at B..B+3), one edge per contact carrying its force, normal and contact point.
-// Bearing and dissipative networks are boost::filtered_graph views by the rule of
-// network.hpp. Connected components and the intruder's bearing component do not pass
-// through walls: a wall touches grains all around the cell, and joining them through it
-// would make one "chain" of grains that do not press on each other.
+// The contact graph of one frame (docs/analyses.md, section 2) as a Boost.Graph
+// adjacency_list: one vertex per body (grains 0..N-1, the intruder at N) plus four wall
+// vertices (left, right, bottom, top at B..B+3), one edge per contact carrying its force,
+// normal and contact point. Bearing and dissipative networks are boost::filtered_graph
+// views by the rule of network.hpp. Connected components and the intruder's bearing
+// component do not pass through walls: a wall touches grains all around the cell, and
+// joining them through it would make one "chain" of grains that do not press on each other.
 //
 // build() reuses the previous frame's storage (edge vectors keep their capacity), so a
 // stream of frames runs without allocation in steady state; cost O(bodies + contacts).

@@ -1,9 +1,9 @@
-// Drag statistics (SPEC 5): F_D(t) = |F| of each drag sample (the sample's mean resultant
-// of the grain forces on the intruder), and over a time window its mean with a
-// block-averaged standard error (block_average.hpp), its standard deviation, and its
-// maximum (the largest magnitude within any sample interval, /drag/force_max). The
-// intruder's floor friction mu_iw m_int g is not part of F_D; it is carried along so a
-// user can add it.
+// Drag statistics (docs/analyses.md, section 8): F_D(t) = |F| of each drag sample (the
+// sample's mean resultant of the grain forces on the intruder), and over a time window its
+// mean with a block-averaged standard error (block_average.hpp), its standard deviation,
+// and its maximum (the largest magnitude within any sample interval, /drag/force_max). The
+// intruder's floor friction mu_iw m_int g is not part of F_D; it is carried along so a user
+// can add it.
 #pragma once
 #include <cstddef>
 #include <limits>

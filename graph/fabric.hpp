@@ -1,4 +1,4 @@
-// Fabric tensor of a set of contacts (SPEC 5):
+// Fabric tensor of a set of contacts (docs/analyses.md, section 3):
 //   R = (1/N) sum_i sum_{j in c(i)} n_ij (x) n_ij
 // over the grains i with at least two contacts in the set (non-rattlers; N counts them),
 // n_ij the unit vector from i's centre to the contact point. Each contact counts once for
@@ -28,7 +28,7 @@ Fabric fabric_from_sum(std::size_t n, double sxx, double sxy, double syy);
 
 class FabricCalculator {
  public:
-  // Grains with fewer contacts than this in the set are rattlers (SPEC: 2).
+  // Grains with fewer contacts than this in the set are rattlers (2 by default).
   explicit FabricCalculator(unsigned min_contacts = 2) : min_contacts_(min_contacts) {}
 
   // Fabric of one network over each report region (cell, roi, grid regions; see

@@ -1,8 +1,8 @@
-// The bearing/dissipative split of a frame's contacts (SPEC 5). The contact force f of a
-// contact is its normal force f_n by default, or the total |F| = sqrt(f_n^2 + f_t^2);
-// a contact is bearing if f is above the threshold (the mean f over all the frame's
-// contacts, walls and intruder included, unless a fixed value is given), dissipative
-// otherwise. This header is the one place the rule is written.
+// The bearing/dissipative split of a frame's contacts (docs/analyses.md, section 2). The
+// contact force f of a contact is its normal force f_n by default, or the total
+// |F| = sqrt(f_n^2 + f_t^2); a contact is bearing if f is above the threshold (the mean f over
+// all the frame's contacts, walls and intruder included, unless a fixed value is given),
+// dissipative otherwise. This header is the one place the rule is written.
 #pragma once
 #include <cmath>
 #include <cstdint>

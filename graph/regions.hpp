@@ -1,8 +1,8 @@
-// Regions of the cell (SPEC 5): an nx x ny grid (3 x 3 by default) numbered I, II, ... row
-// by row from the top-left (top = +y), so for 3 x 3 the left column I, IV, VII is the
-// downstream one for an intruder moving along +x; and the ROI, the central rectangle of
-// side roi_fraction * L_x by roi_fraction * L_y (0.4: 0.160 m in the 400 mm cell).
-// A grain belongs to the region holding its centre.
+// Regions of the cell (docs/analyses.md, section 4): an nx x ny grid (3 x 3 by default)
+// numbered I, II, ... row by row from the top-left (top = +y), so for 3 x 3 the left column
+// I, IV, VII is the downstream one for an intruder moving along +x; and the ROI, the
+// central rectangle of side roi_fraction * L_x by roi_fraction * L_y (0.4: 0.160 m in the
+// 400 mm cell). A grain belongs to the region holding its centre.
 //
 // Border convention: grid cells are half-open, [x_k, x_k+1) x [y_l, y_l+1) in cell
 // coordinates, so a centre exactly on a border belongs to the region on its right (+x)

@@ -1,6 +1,6 @@
-// A time window for averages (SPEC 5). By default the one in which the intruder's centre
-// is inside the ROI's x-range, taken from the intruder's positions in the frames: from the
-// first to the last frame that has it inside (both included).
+// A time window for averages (docs/analyses.md, section 5). By default the one in which the
+// intruder's centre is inside the ROI's x-range, taken from the intruder's positions in the
+// frames: from the first to the last frame that has it inside (both included).
 #pragma once
 #include <limits>
 #include <span>

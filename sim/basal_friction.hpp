@@ -1,6 +1,6 @@
 // Basal (floor) friction of a grain, after Carlevaro et al., PRE 101, 012909 (2020), as in
-// the reference study (SPEC 2.3). Evaluated once per step at the velocity update, from the
-// centre velocity and the resultant contact force of that step.
+// the reference study (docs/physics.md, section 6). Evaluated once per step at the velocity
+// update, from the centre velocity and the resultant contact force of that step.
 #pragma once
 #include <cmath>
 

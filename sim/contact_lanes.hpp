@@ -1,6 +1,7 @@
-// The contact law over many grain pairs at once (the pair loop's inner kernel, SPEC 7):
-// the touching pairs of a block gathered into contiguous lanes, and the law evaluated on
-// all of them by one loop without branches or indirection, which the compiler vectorises.
+// The contact law over many grain pairs at once (the pair loop's inner kernel;
+// docs/performance.md, section 6): the touching pairs of a block gathered into contiguous
+// lanes, and the law evaluated on all of them by one loop without branches or indirection,
+// which the compiler vectorises.
 #pragma once
 #include <cstdint>
 

@@ -1,5 +1,5 @@
 // Hertz-Mindlin contact with tangential history, as LIGGGHTS `model hertz` +
-// `tangential history` (SPEC 2.2; derivation and sources in docs/physics.md).
+// `tangential history` (derivation and sources: docs/physics.md, sections 2-3).
 //
 // A pure evaluator: it sees one contact (overlap, relative velocities, effective radius
 // and mass, the shear history) and returns the forces; the world does the bookkeeping
@@ -23,7 +23,7 @@ struct PairLaw {
   double beta = 0.0;       // ln(e) / sqrt(ln(e)^2 + pi^2), < 0
   double friction = 0.0;   // Coulomb mu
   double shear_damping_ratio = 0.0;  // sqrt(S_t / S_n) = sqrt(4 G* / E*)
-  bool frictionless_skip = true;     // skip the tangential work when friction = 0 (SPEC 7)
+  bool frictionless_skip = true;     // skip the tangential work when friction = 0 (speed.frictionless_skip)
   // No tangential work: with mu = 0 the Coulomb limit is 0, so the force and history are 0 anyway.
   bool frictionless() const { return friction == 0.0 && frictionless_skip; }
 

@@ -1,7 +1,8 @@
-// The frame/event stream (SPEC 1). Analyses are consumers of these events; the same
-// consumer runs in-situ (subscribed to the simulator) or offline (fed by RunReader::replay).
-// Order of delivery: on_start; then, in time order, contact events and drag samples of the
-// steps up to and including a frame's step, then that frame; finally on_finish.
+// The frame/event stream (docs/analyses.md, section 1). Analyses are consumers of these
+// events; the same consumer runs in-situ (subscribed to the simulator) or offline (fed by
+// RunReader::replay). Order of delivery: on_start; then, in time order, contact events and
+// drag samples of the steps up to and including a frame's step, then that frame; finally
+// on_finish.
 #pragma once
 #include <vector>
 

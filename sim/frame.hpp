@@ -1,6 +1,6 @@
-// What the simulator emits and the run file stores (SPEC 4): bodies, frames, contacts,
-// drag samples, contact events. Frame data is float32 exactly as stored, so an analysis
-// sees the same numbers in-situ and when it replays a run file.
+// What the simulator emits and the run file stores (docs/run_file.md): bodies, frames,
+// contacts, drag samples, contact events. Frame data is float32 exactly as stored, so an
+// analysis sees the same numbers in-situ and when it replays a run file.
 #pragma once
 #include <cstdint>
 #include <string>
@@ -10,7 +10,7 @@
 
 namespace chainscope::sim {
 
-// body_b of a wall contact (SPEC 4).
+// body_b of a wall contact (docs/run_file.md, section 1.5).
 enum WallId : std::int32_t { kWallLeft = -1, kWallRight = -2, kWallBottom = -3, kWallTop = -4 };
 
 enum class BodyKind : std::uint8_t { kGrain = 0, kIntruder = 1 };
@@ -53,7 +53,7 @@ struct Frame {
   std::size_t body_count() const { return angle.size(); }
 };
 
-// Drag on the intruder over one sample interval (SPEC 4 /drag).
+// Drag on the intruder over one sample interval (docs/run_file.md, section 1.6).
 struct DragSample {
   double time = 0.0;  // s, end of the interval
   double force[2] = {0.0, 0.0};  // N, mean of the resultant of grain forces on the intruder

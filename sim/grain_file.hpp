@@ -1,9 +1,9 @@
-// Grain file (SPEC 3, grains.file): a CSV of grains given explicitly instead of a packing.
-// Format: a header line naming the columns, then one grain per line. Columns x, y, r
-// (m) are required; vx, vy (m/s) and omega (rad/s) are optional and default to 0. Any
-// order; blank lines and lines starting with '#' are skipped. Unknown columns are an error
-// (a typo such as "omgea" would otherwise silently drop data).
-// Checking that the grains lie inside the cell and do not overlap is the simulator's job.
+// Grain file (grains.file; docs/scene.md, section 4): a CSV of grains given explicitly
+// instead of a packing. Format: a header line naming the columns, then one grain per line.
+// Columns x, y, r (m) are required; vx, vy (m/s) and omega (rad/s) are optional and default
+// to 0. Any order; blank lines and lines starting with '#' are skipped. Unknown columns are
+// an error (a typo such as "omgea" would otherwise silently drop data). Checking that the
+// grains lie inside the cell and do not overlap is the simulator's job.
 #pragma once
 #include <filesystem>
 #include <vector>

@@ -21,7 +21,7 @@ struct GrainStore {
   HotArray<double> torque;    // N m
   HotArray<double> cfx, cfy;  // contact force only, N
   HotArray<std::uint8_t> held;  // 1 while static basal friction holds the grain
-  HotArray<std::uint8_t> asleep;  // 1 while the grain sleeps (SPEC 7): not integrated
+  HotArray<std::uint8_t> asleep;  // 1 while the grain sleeps (speed.sleep): not integrated
   HotArray<std::uint32_t> still_steps;  // consecutive steps the grain has been still
   // per-grain constants read in the hot loop
   HotArray<double> radius;    // m

@@ -42,9 +42,9 @@ template <bool All, bool Down>
 
 }  // namespace
 
-// Compiled for AVX2 and the x86-64 baseline, and chosen at load time for the CPU: on the
-// benchmark VM the AVX2 loop took the kick of BM_StepThreads' 7,925 grains from 15.4 to
-// 11.5 us (docs/performance.md, section 6). No multiply-add is fused
+// Compiled for AVX2 and the x86-64 baseline, and chosen at load time for the CPU: the AVX2
+// loop takes the kick of the base case's 7,925 grains in 11.5 us on one thread, the
+// baseline one in 15.4 us (docs/performance.md, section 6). No multiply-add is fused
 // (-ffp-contract=off), so both variants give the same bits.
 __attribute__((target_clones("avx2", "default")))
 double half_kick_drift(const HalfKickDriftArrays& a, const std::uint32_t* list, std::int64_t begin,

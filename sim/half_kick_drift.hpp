@@ -1,7 +1,7 @@
 // The first half of a velocity-Verlet step for a range of grains: the half kick
 // v += (dt/2) F/m, omega += (dt/2) tau/I, then the drift x += dt v, angle += dt omega
-// (SPEC 2.4). A held grain has v = 0 and F = 0, so its position is unchanged to the last
-// bit without a special case.
+// (docs/physics.md, section 6). A held grain has v = 0 and F = 0, so its position is
+// unchanged to the last bit without a special case.
 #pragma once
 #include <cstdint>
 

@@ -12,7 +12,8 @@
 
 namespace chainscope::sim::h5 {
 
-// The layout version this code writes and reads (SPEC 4, root attribute format_version).
+// The layout version this code writes and reads (root attribute format_version,
+// docs/run_file.md, section 1.1).
 inline constexpr const char* kFormatName = "chainscope-run";
 inline constexpr int kFormatVersion = 1;
 

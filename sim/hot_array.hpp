@@ -1,17 +1,17 @@
 // The storage of the arrays the step streams through (grains, pairs, boundary pairs): a
 // std::vector whose data start on a cache line and are followed by kGap bytes that nothing
-// uses. Measured on the 2-core benchmark VM (docs/performance.md, section 6, "Session 9"):
+// uses (docs/performance.md, section 6):
 //
 // - Alignment: the half kick's AVX2 loads are 32 bytes wide. From malloc an array starts 16
-//   bytes into a line, so every other load crossed a cache line; aligned, the one-thread
-//   kick of the base case takes 7.8-8.9 instead of 10.2-11.1 us a step.
+//   bytes into a line, so every other load would cross a cache line; aligned, none does,
+//   and the one-thread kick of the base case is about 1.25x faster.
 // - The gap: a thread streaming up to the end of its range of an array makes the hardware
 //   prefetcher fetch lines beyond it, up to about a page. Where the next array starts right
 //   there, those are the first lines of another thread's range, which that thread then has
 //   to take back before it can write them, in every step. With the gap those prefetches
 //   land on lines nobody writes. Inside an array, at the cut between two threads' ranges,
-//   the same happens and there is no room for a gap; a standalone loop like the kick showed
-//   it costs the second thread about 30 % of its time there.
+//   the same happens and there is no room for a gap (WorkSplit::walk walks away from the cut
+//   instead).
 //
 // Arrays of fewer than kGapFrom items get no gap: the world runs loops that short on one
 // thread (World::parallel_min, 4,096 by default), and a small scene's state would double.

@@ -1,4 +1,4 @@
-// An elastic material of the contact law (SPEC 2.2). SI units.
+// An elastic material of the contact law (docs/physics.md, section 2.1). SI units.
 #pragma once
 #include <string>
 

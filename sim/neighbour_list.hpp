@@ -1,8 +1,9 @@
-// Verlet neighbour list with a skin (SPEC 7), built by cell binning. Candidate pairs are
-// grain pairs closer than r_i + r_j + skin, and grain-boundary pairs (the four walls and the
-// intruder) closer than the skin. It is rebuilt only after some body has moved half the
-// skin since the last build (LAMMPS `neighbor` check_distance); tangential history survives
-// rebuilds: a pair present before and after keeps its shear displacement.
+// Verlet neighbour list with a skin, built by cell binning (docs/physics.md, "The step, in
+// order"; docs/performance.md, section 1). Candidate pairs are grain pairs closer than
+// r_i + r_j + skin, and grain-boundary pairs (the four walls and the intruder) closer than
+// the skin. It is rebuilt only after some body has moved half the skin since the last build
+// (LAMMPS `neighbor` check_distance); tangential history survives rebuilds: a pair present
+// before and after keeps its shear displacement.
 #pragma once
 #include <cstdint>
 #include <vector>

@@ -1,7 +1,7 @@
-// Packing generator (SPEC 2.6): grain counts from the packing fraction, random placement
-// without overlap at reduced radii, then compression by growing the radii to their final
-// size while overlaps are removed geometrically. Seeded and deterministic. The result is
-// relaxed afterwards with the full dynamics (Simulation::prepare).
+// Packing generator (docs/scene.md, section 5): grain counts from the packing fraction,
+// random placement without overlap at reduced radii, then compression by growing the radii
+// to their final size while overlaps are removed geometrically. Seeded and deterministic.
+// The result is relaxed afterwards with the full dynamics (Simulation::prepare).
 #pragma once
 #include <cstdint>
 #include <functional>

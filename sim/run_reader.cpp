@@ -1,4 +1,4 @@
-// HDF5 run reader (SPEC 4; layout documented in docs/run_file.md).
+// HDF5 run reader (layout documented in docs/run_file.md).
 //
 // A finished file opens read-only. A file left by a killed writer still carries the SWMR
 // "open for writing" mark in its superblock, which a plain read-only open refuses, so we

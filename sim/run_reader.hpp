@@ -1,6 +1,6 @@
-// HDF5 run reader (SPEC 4). Opens complete files and files left by a killed run (read up
-// to the last completed frame). Missing, truncated or foreign files and other format
-// versions throw InputError with the file name and what is wrong.
+// HDF5 run reader (docs/run_file.md, sections 2 and 3). Opens complete files and files left
+// by a killed run (read up to the last completed frame). Missing, truncated or foreign
+// files and other format versions throw InputError with the file name and what is wrong.
 #pragma once
 #include <cstddef>
 #include <cstdint>

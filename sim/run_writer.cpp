@@ -1,4 +1,4 @@
-// HDF5 run writer (SPEC 4; layout, chunking and measurements in docs/run_file.md).
+// HDF5 run writer (layout, chunking and measurements in docs/run_file.md).
 //
 // Crash safety: every dataset and attribute is created in on_start(), then the file enters
 // SWMR write mode (latest file format), in which HDF5 keeps the file structurally valid at
@@ -35,9 +35,9 @@ constexpr hsize_t kIndexChunk = 512;
 // Rows per chunk of /contacts and /events: 32 KiB per f32 column. In the final file they
 // are compressed; a frame of the base case (~10,000 contacts) touches two chunks a column.
 constexpr hsize_t kRowChunk = 8192;
-// Deflate level of the compressed datasets (with shuffle). Measured on base-case frames:
+// Deflate level of the compressed datasets (with shuffle). On base-case frames it is
 // 2 % smaller than level 1 for 7 % more write time; 6 and 9 gain under 1 % more at 2-12x
-// the time (docs/run_file.md, "Chunking and compression").
+// the time (docs/run_file.md, section 4).
 constexpr unsigned kDeflateLevel = 4;
 
 std::string utc_now_iso8601() {

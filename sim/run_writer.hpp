@@ -1,7 +1,7 @@
-// HDF5 run writer (SPEC 4): an EventSink that stores the stream. The file is written to
-// `<path>.part` and renamed to `<path>` by finish(); a run that is killed or fails leaves
-// `<path>.part`, readable up to its last completed frame (HDF5 SWMR write mode, flushed
-// after every frame), and never touches an existing `<path>`.
+// HDF5 run writer (docs/run_file.md): an EventSink that stores the stream. The file is
+// written to `<path>.part` and renamed to `<path>` by finish(); a run that is killed or
+// fails leaves `<path>.part`, readable up to its last completed frame (HDF5 SWMR write
+// mode, flushed after every frame), and never touches an existing `<path>`.
 #pragma once
 #include <filesystem>
 #include <memory>

@@ -1,6 +1,6 @@
-// The resolved scene (SPEC 3): every key of the scene file with the reference case
-// (SPEC 2.5) as its default. Loaded and validated by scene_loader.hpp; this struct is
-// plain data that the simulator, the run file and the analyses read.
+// The resolved scene (docs/scene.md): every key of the scene file with the reference case
+// (docs/scene.md, section 3) as its default. Loaded and validated by scene_loader.hpp; this
+// struct is plain data that the simulator, the run file and the analyses read.
 #pragma once
 #include <Eigen/Core>
 #include <array>
@@ -83,7 +83,8 @@ struct Scene {
     double max_overlap = 0.2;           // blow-up: overlap above this fraction of the smaller radius stops the run
   } run;
 
-  // The skips of SPEC 7, each switchable off so `chainscope bench` can measure it.
+  // The skips (docs/performance.md, section 1), each switchable off so `chainscope bench`
+  // can measure it.
   struct Speed {
     bool sleep = true;            // held, still grains with still neighbours are not integrated
     double sleep_speed = 5e-5;      // m/s: a held grain is still while |omega| r and |torque| r delay / I stay at or below this
@@ -104,7 +105,7 @@ struct Scene {
   std::filesystem::path base_dir;
 
   const Material& material(const std::string& name) const { return materials.at(name); }
-  // Mean of the two grain diameters, d_g (SPEC 5), m.
+  // Mean of the two grain diameters, d_g (docs/analyses.md, section 6), m.
   double mean_grain_diameter() const { return 0.5 * (grains.diameters[0] + grains.diameters[1]); }
 };
 

@@ -1,7 +1,8 @@
-// Scene file loading (SPEC 3). The TOML text is parsed with toml++, `--set` overrides are
-// written into the parsed table, and only then is every key read and checked, so a value
-// from the command line meets exactly the same checks and messages as one from the file.
-// Messages say where the value came from: "file:line:column" or "--set KEY=VALUE".
+// Scene file loading (docs/scene.md). The TOML text is parsed with toml++, `--set`
+// overrides are written into the parsed table, and only then is every key read and
+// checked, so a value from the command line meets exactly the same checks and messages as
+// one from the file. Messages say where the value came from: "file:line:column" or
+// "--set KEY=VALUE".
 #include "sim/scene_loader.hpp"
 
 #include <fmt/core.h>
@@ -22,7 +23,8 @@ namespace chainscope::sim {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// Random close packing of the bidisperse mixture (SPEC 2.6): above it no packing exists.
+// Random close packing of the bidisperse mixture (docs/scene.md, section 5): above it no
+// packing exists.
 constexpr double kMaxPackingFraction = 0.84;
 // Material names the Scene defines by default; a [materials.X] table for them may give
 // any subset of the fields, a new name must give all three.
@@ -39,7 +41,7 @@ std::string format_number(double v) {
   std::string s;
   if (a != 0 && (a >= 1e6 || a < 1e-3)) {
     // Scientific with the fewest digits that round-trip, exponent without '+' or leading
-    // zeros: 4.14e6, 3.2e-6 (as people write them, and as SPEC's example does).
+    // zeros: 4.14e6, 3.2e-6 (as people write them).
     for (int digits = 0; digits <= 17; ++digits) {
       s = fmt::format("{:.{}e}", v, digits);
       if (std::strtod(s.c_str(), nullptr) == v) break;
@@ -149,7 +151,8 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
   return d[n][m];
 }
 
-// Every section and its keys, in SPEC order. Used for unknown-key checks and suggestions.
+// Every section and its keys, in the order of docs/scene.md, section 2. Used for unknown-key
+// checks and suggestions.
 struct SectionKeys {
   std::string_view name;
   std::vector<std::string_view> keys;
@@ -676,7 +679,7 @@ Scene Loader::read(const toml::table& root, std::filesystem::path base_dir) cons
 }
 
 // ---------------------------------------------------------------------------------------
-// Writing: one "key = value   # comment" line, the comment aligned as in SPEC's example.
+// Writing: one "key = value   # comment" line, the comments aligned in one column.
 
 void line(std::string& out, const std::string& kv, std::string_view comment = {}) {
   out += kv;
@@ -762,7 +765,8 @@ std::string scene_to_toml(const Scene& s) {
   out += "\n[walls]\n";
   line(out, kv("material", quote(s.walls.material)));
 
-  // Built-in materials first, in SPEC order, then the scene's own alphabetically.
+  // Built-in materials first (polyurethane, steel, glass), then the scene's own
+  // alphabetically.
   std::vector<std::string> names;
   for (const auto b : kBuiltinMaterials)
     if (s.materials.count(std::string(b))) names.emplace_back(b);
@@ -810,7 +814,7 @@ std::string scene_to_toml(const Scene& s) {
 
   const auto& sp = s.speed;
   out += "\n";
-  line(out, "[speed]", "the skips of SPEC 7; each can be turned off for comparison");
+  line(out, "[speed]", "the skips of docs/performance.md; each can be turned off for comparison");
   line(out, kv("sleep", boolean(sp.sleep)), "held, still grains with still neighbours are not integrated");
   line(out, kv("sleep_speed", num(sp.sleep_speed)), "m/s, rim speed |omega| r (and |torque| r delay / I) of a still grain");
   line(out, kv("sleep_delay", num(sp.sleep_delay)), "s a grain stays still before it falls asleep");

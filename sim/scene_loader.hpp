@@ -1,6 +1,6 @@
-// Scene file (TOML, SPEC 3): parsing, validation and the inverse (resolved scene to TOML).
-// Every key has its reference default; unknown keys, wrong types and out-of-range values
-// throw InputError naming the key, the value and what is allowed.
+// Scene file (TOML, docs/scene.md): parsing, validation and the inverse (resolved scene to
+// TOML). Every key has its reference default; unknown keys, wrong types and out-of-range
+// values throw InputError naming the key, the value and what is allowed.
 #pragma once
 #include <filesystem>
 #include <string>

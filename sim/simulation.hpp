@@ -1,7 +1,8 @@
-// A whole run (SPEC 2.6, 4, 8): builds the grains (grain file, or packing + relaxation with
-// the intruder at rest), then steps from time 0 to the end, publishing frames, drag samples
-// and contact events to an EventSink on their schedule, and stops with RuntimeFailure on
-// numerical blow-up (frames already delivered stay valid).
+// A whole run (docs/scene.md, section 5; docs/run_file.md; docs/cli.md, section 2): builds
+// the grains (grain file, or packing + relaxation with the intruder at rest), then steps
+// from time 0 to the end, publishing frames, drag samples and contact events to an
+// EventSink on their schedule, and stops with RuntimeFailure on numerical blow-up (frames
+// already delivered stay valid).
 #pragma once
 #include <chrono>
 #include <functional>

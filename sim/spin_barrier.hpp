@@ -1,10 +1,9 @@
 // A barrier for the threads of one OpenMP team that waits by spinning on one cache line.
 // The step of a world with every grain awake passes two barriers inside one parallel
-// region. Measured on the 2-core VM this project is benchmarked on: libgomp's barrier makes
-// a futex system call every time, even for a team of one, and costs 1.2 us for one thread
-// and 1.5-2.2 us for two; this one costs 0.3-0.6 us for two (a cache line takes about
-// 0.23 us to cross between the cores there). In a two-thread step of 40-70 us that was a
-// few percent (docs/performance.md, section 6).
+// region. libgomp's barrier makes a futex system call every time, even for a team of one,
+// and costs 1.2 us for one thread and 1.5-2.2 us for two on the benchmark machine; this one
+// costs 0.3-0.6 us for two, a few percent of a two-thread step of 40-70 us
+// (docs/performance.md, sections 5.1 and 6).
 //
 // It spins with the CPU's pause hint for about 20 us (the waits of a step are a few us),
 // then yields the core on every further check, so a team with more threads than free cores
@@ -47,7 +46,7 @@ class SpinBarrier {
     __builtin_ia32_pause();
 #endif
   }
-  static constexpr long kSpins = 1000;  // a pause takes about 21 ns on the benchmark VM
+  static constexpr long kSpins = 1000;  // about 20 us (a pause takes about 21 ns on the benchmark machine)
   const int threads_;
   // Separate cache lines: arrivals do not disturb the line the waiters spin on.
   alignas(64) std::atomic<int> arrived_{0};

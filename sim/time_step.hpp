@@ -1,6 +1,7 @@
-// Time step from the Rayleigh time (SPEC 2.4): t_R = pi r sqrt(rho / G) / (0.163 nu + 0.8766),
-// the time a Rayleigh wave takes to cross a grain; "auto" takes a safety factor of the
-// smallest t_R of the grains (LIGGGHTS and EDEM use the same estimate).
+// Time step from the Rayleigh time (docs/physics.md, section 7):
+// t_R = pi r sqrt(rho / G) / (0.163 nu + 0.8766), the time a Rayleigh wave takes to cross a
+// grain; "auto" takes a safety factor of the smallest t_R of the grains (LIGGGHTS and EDEM
+// use the same estimate).
 #pragma once
 #include <cmath>
 #include <optional>

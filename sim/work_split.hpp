@@ -1,8 +1,9 @@
-// How a parallel loop over n items is cut into one contiguous range per thread. The
-// ranges follow the speed each thread showed on the previous calls (items per second),
-// because the cores of a shared machine are rarely equally fast (measured here: one core
-// of two ran the same step 1.5x slower than the other for hours). Contiguous ranges keep
-// each core's data in its own cache from step to step, which a dynamic schedule loses.
+// How a parallel loop over n items is cut into one contiguous range per thread. The ranges
+// follow the speed each thread showed on the previous calls (items per second), because the
+// cores of a shared machine are rarely equally fast (on the benchmark machine one of the
+// two runs the same step up to 1.5x slower; docs/performance.md, section 5.1). Contiguous
+// ranges keep each core's data in its own cache from step to step, which a dynamic schedule
+// loses.
 //
 // No result may depend on the split: the loops that use it either treat every item on its
 // own, or gather per-thread output in thread order, which is the serial order for any cut.
@@ -82,11 +83,9 @@ class WorkSplit {
   // kDownTail items of its range from the top down, so that at each cut both threads'
   // streams start at the cut and move away from it. A stream that runs up to a cut makes
   // the hardware prefetcher fetch lines past it, lines of the next thread, which that
-  // thread must then take back (a cache line takes 0.1-0.5 us to cross between the cores
-  // of the benchmark VM). Measured there (BM_StepThreads, docs/performance.md, section 6,
-  // "Session 10"): the two-thread step of the relaxed base-case packing 7 % faster with the
-  // down tail, and 11-13 % slower than with no tail when both streams ran into the cut. On
-  // a dense packing, whose finish gathers forces for every grain, it is about 3 % slower.
+  // thread must then take back. With the tail the two-thread step of the relaxed base-case
+  // packing is about 7 % faster (BM_StepThreads); on a dense packing, whose finish gathers
+  // forces for every grain, about 3 % slower (docs/performance.md, section 6).
   template <class Body>
   static void walk(int t, int threads, std::int64_t begin, std::int64_t end, Body&& body) {
     const std::int64_t tail = t + 1 < threads ? std::min(kDownTail, end - begin) : 0;
@@ -99,10 +98,9 @@ class WorkSplit {
  private:
   // Cut points fall on multiples of kAlign items (64 bytes of doubles), so that every range
   // starts on the alignment of its arrays. A vectorised loop over a range that starts on an
-  // odd item makes its 16-byte accesses misaligned (one in four crosses a cache line); on
-  // the benchmark VM that alone made a
-  // streaming loop 1.25x slower on the second thread (BM_StreamThreads, whose halves had
-  // been cut at an odd item: docs/performance.md, section 6).
+  // odd item makes its 16-byte accesses misaligned (one in four crosses a cache line),
+  // which alone makes a streaming loop about 1.25x slower on that thread
+  // (docs/performance.md, section 6).
   static constexpr std::int64_t kAlign = 8;
   static std::int64_t cut(double fraction, std::int64_t n) {
     const auto c = static_cast<std::int64_t>(fraction * static_cast<double>(n) / kAlign + 0.5) * kAlign;

@@ -278,8 +278,8 @@ std::int64_t World::steps_in_one_region(std::int64_t steps, bool record_last, bo
         }
       }
       // Pairs, then the boundary pairs of the thread's own grains. (Done on one thread, the
-      // boundary pairs made it read, in every step, the lines the other thread writes in its
-      // kick: that thread's kick took 1.3x longer, measured.)
+      // boundary pairs would make it read, in every step, the lines the other thread writes
+      // in its kick, and that kick would take about 1.3x longer.)
       start = omp_get_wtime();
       slot.clear_pair_output();
       std::int64_t pb, pe;

@@ -1,7 +1,7 @@
 // The simulated cell: grains, four walls, the kinematic intruder, and one velocity-Verlet
-// step (as LIGGGHTS `nve/sphere`, SPEC 2.4) with the basal rule applied at the velocity
-// update. Threads (OpenMP) never change results: forces are written per contact, then
-// gathered per grain in a fixed order.
+// step (as LIGGGHTS `nve/sphere`; docs/physics.md, section 6) with the basal rule applied
+// at the velocity update. Threads (OpenMP) never change results: forces are written per
+// contact, then gathered per grain in a fixed order.
 #pragma once
 #include <omp.h>
 
@@ -22,7 +22,8 @@
 
 namespace chainscope::sim {
 
-// Why a step could not be trusted (SPEC 8): the first offending body, lowest index first.
+// Why a step could not be trusted (docs/cli.md, section 2): the first offending body,
+// lowest index first.
 struct BlowUp {
   bool detected = false;
   std::string what;  // "non-finite velocity", "overlap ..."
@@ -94,15 +95,16 @@ class World {
   double kinetic_energy() const;  // translational + rotational of the grains, J
   std::size_t contact_count() const;
   std::size_t held_count() const;
-  // Sleeping (SPEC 7): grains asleep now, and grain-steps integrated since the start
-  // (awake grains summed over steps), for the awake fraction of a run.
+  // Sleeping (docs/performance.md, section 1.1): grains asleep now, and grain-steps
+  // integrated since the start (awake grains summed over steps), for the awake fraction of
+  // a run.
   std::size_t asleep_count() const;
   std::int64_t awake_grain_steps() const { return awake_grain_steps_; }
   std::int64_t wake_count() const { return wakes_; }
-  // Below this many grains (or pairs) a loop runs on one thread: on this kind of machine a
-  // parallel region with its barrier costs more than a few thousand items of work (measured:
-  // 2 threads slower than 1 on the sleeping base case at 256 or 1024). Results are the same
-  // either way; tests lower it to run the parallel paths on small scenes.
+  // Below this many grains (or pairs) a loop runs on one thread: a parallel region with its
+  // barrier costs more than a few thousand items of work (at 256 or 1,024, two threads are
+  // slower than one on the sleeping base case; docs/performance.md, section 6). Results are
+  // the same either way; tests lower it to run the parallel paths on small scenes.
   static void set_parallel_min(std::int64_t items) { parallel_min_ = items; }
   static std::int64_t parallel_min() { return parallel_min_; }
 
@@ -169,8 +171,8 @@ class World {
   std::int64_t lowest_non_finite(int threads) const;
   // Runs body(thread, begin, end) over items [0, n): one contiguous range per thread (cut by
   // `split`, in thread order) in a parallel region, or the whole range directly on this
-  // thread when threads = 1 (an OpenMP region costs about 1.3 us here even with one thread,
-  // against a sleeping step of 30-50 us).
+  // thread when threads = 1 (an OpenMP region costs about 1.3 us even with one thread on
+  // the benchmark machine, against a sleeping step of 30-50 us).
   template <class Body>
   void split_loop(WorkSplit& split, int threads, std::int64_t n, Body&& body);
   std::size_t gather_pair_output(int threads);  // returns where the boundary events start
@@ -241,7 +243,8 @@ class World {
   std::vector<ContactEvent> events_;
   std::vector<StepRecord> step_records_;
   // What each thread of a parallel loop reports, on cache lines of its own: a line that
-  // two cores write in turn crosses between them each time (about 0.23 us on this VM).
+  // two cores write in turn crosses between them each time (0.07-0.27 us on the benchmark
+  // machine).
   struct alignas(64) ThreadSlot {
     std::vector<ContactEvent> events;  // the pair loop's events, in pair order
     BlowUp blow;

@@ -1,4 +1,4 @@
-// F_D(t) around each chain break (SPEC 5): the drag samples in
+// F_D(t) around each chain break (docs/chains.md, section 1.7): the drag samples in
 // [last_time - window, broken_time + window] of every reported broken chain, with the mean
 // F_D before (over [last_time - window, last_time]) and after (over
 // [broken_time, broken_time + window]). Keeps only the samples a future break can need.

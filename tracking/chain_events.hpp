@@ -1,7 +1,8 @@
-// What the chain tracker tells its listeners (SPEC 1, 5): ChainFormed when a chain
-// qualifies (formed, and alive for the minimum lifetime), ChainBroken at the first tracked
-// frame where one of its links is missing, ChainUnbroken at the end for chains still alive,
-// FrameTracked after every tracked frame; drag samples are passed on as they come.
+// What the chain tracker tells its listeners (docs/chains.md, section 1.5; docs/analyses.md,
+// section 1): ChainFormed when a chain qualifies (formed, and alive for the minimum
+// lifetime), ChainBroken at the first tracked frame where one of its links is missing,
+// ChainUnbroken at the end for chains still alive, FrameTracked after every tracked frame;
+// drag samples are passed on as they come.
 #pragma once
 #include <cstdint>
 #include <optional>
@@ -34,7 +35,8 @@ struct ChainRecord {
   std::optional<std::size_t> broken_frame;  // first tracked frame with a link missing
   std::optional<double> broken_time;        // s
   // Missing links at the break, ascending; link k joins label k and k+1, link 0 is the
-  // intruder link. The first is "the" broken link (SPEC report column broken_link).
+  // intruder link. The first is "the" broken link (report column broken_link,
+  // docs/chains.md, section 2).
   std::vector<std::uint32_t> missing_links;
   std::size_t lifetime_frames = 0;     // tracked frames from formation to the last present
   ChainOrientation orientation = ChainOrientation::kParallel;

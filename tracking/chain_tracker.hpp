@@ -1,5 +1,6 @@
-// Chain identity across frames (SPEC 5), as an event consumer that runs the same way
-// in-situ (subscribed to the simulator) and offline (fed by RunReader::replay).
+// Chain identity across frames (docs/chains.md, section 1.3), as an event consumer that
+// runs the same way in-situ (subscribed to the simulator) and offline (fed by
+// RunReader::replay).
 //
 // At each tracked frame:
 //  1. an alive chain whose links (intruder link included) are not all in the frame's

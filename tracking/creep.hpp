@@ -1,7 +1,8 @@
-// Creep of the labelled grains of broken chains (SPEC 5): the displacement Delta S_k of
-// grain k from its position at formation, at fractions of the lifetime (the nearest
-// tracked frame), total and split parallel / transverse to the motion, over d_g; and the
-// ensemble mean over chains by label, separately for parallel and transverse chains.
+// Creep of the labelled grains of broken chains (docs/chains.md, section 1.6): the
+// displacement Delta S_k of grain k from its position at formation, at fractions of the
+// lifetime (the nearest tracked frame), total and split parallel / transverse to the
+// motion, over d_g; and the ensemble mean over chains by label, separately for parallel and
+// transverse chains.
 #pragma once
 #include <cstdint>
 #include <optional>

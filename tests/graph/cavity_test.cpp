@@ -1,7 +1,7 @@
-// Cavity (SPEC 5) on a made layout. Cell [-20, 20]^2 mm, d_s = 4 mm: grid spacing 2 mm,
-// 20 x 20 cells with centres at odd millimetres (-19, -17, ..., 19). Intruder r = 8 mm at
-// the origin, moving along +x (downstream = -x). A grain of r = 1 mm sits on every cell
-// centre (it covers that centre only) except:
+// Cavity (docs/analyses.md, section 7) on a made layout. Cell [-20, 20]^2 mm, d_s = 4 mm:
+// grid spacing 2 mm, 20 x 20 cells with centres at odd millimetres (-19, -17, ..., 19).
+// Intruder r = 8 mm at the origin, moving along +x (downstream = -x). A grain of r = 1 mm
+// sits on every cell centre (it covers that centre only) except:
 //  - the hole behind the intruder: x in {-15, ..., -1}, y in {-5, ..., 5} (8 x 6 = 48
 //    cells), of which the intruder covers those with x^2 + y^2 < 64:
 //    x = -1, -3, -5: all 6 each (y^2 <= 25 < 64 - 25 = 39); x = -7: y = +-1, +-3 (4);

@@ -1,5 +1,6 @@
-// Contact graph (SPEC 5): bearing/dissipative split, components, the intruder's bearing
-// component and the chain length L on a small hand-made network (metres, d_g = 4.5 mm).
+// Contact graph (docs/analyses.md, section 2): bearing/dissipative split, components, the
+// intruder's bearing component and the chain length L on a small hand-made network (metres,
+// d_g = 4.5 mm).
 //
 //   intruder I (r = 10 mm) at the origin; grains r = 5 mm:
 //   g0 (15, 0), g1 (25, 0), g2 (35, 0), g3 (25, 10), g4 (-30, 30), g5 (-20, 30),

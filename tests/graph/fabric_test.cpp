@@ -1,5 +1,6 @@
-// Fabric tensor (SPEC 5) on hand-built lattices; every expected value is worked out in
-// the comments from sum n (x) n, with n (x) n = [[c^2, cs], [cs, s^2]] for n = (c, s).
+// Fabric tensor (docs/analyses.md, section 3) on hand-built lattices; every expected value
+// is worked out in the comments from sum n (x) n, with n (x) n = [[c^2, cs], [cs, s^2]] for
+// n = (c, s).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -20,7 +20,7 @@ class FrameBuilder {
     info.scene.cell.height = ymax - ymin;
   }
 
-  // Grains first, then at most one intruder (SPEC 4 order).
+  // Grains first, then at most one intruder (the order of docs/run_file.md, section 1.2).
   int grain(double x, double y, double r) { return add(x, y, r, sim::BodyKind::kGrain); }
   int intruder(double x, double y, double r) { return add(x, y, r, sim::BodyKind::kIntruder); }
 

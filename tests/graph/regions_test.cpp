@@ -1,4 +1,4 @@
-// Regions and ROI (SPEC 5): numbering, border convention, ROI membership.
+// Regions and ROI (docs/analyses.md, section 4): numbering, border convention, ROI membership.
 #include <gtest/gtest.h>
 
 #include "frame_builder.hpp"

@@ -1,6 +1,6 @@
 // The fabric and drag report sinks fed with hand-built frames (no run file): file names,
-// exact SPEC columns, one row per network x region x frame, the default window from the
-// intruder's trajectory, and figures written as PNG.
+// exact stable columns (docs/analyses.md, section 10), one row per network x region x
+// frame, the default window from the intruder's trajectory, and figures written as PNG.
 #include <gtest/gtest.h>
 
 #include <filesystem>

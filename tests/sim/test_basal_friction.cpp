@@ -1,4 +1,4 @@
-// Basal friction (SPEC 2.3): sliding to rest, static hold, breaking loose.
+// Basal friction (docs/physics.md, section 6): sliding to rest, static hold, breaking loose.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,5 +1,6 @@
-// Head-on collisions against closed forms (SPEC 2.2): the restitution of the damped Hertz
-// law, and the Hertz contact time 2.868 (m*^2 / (R* E*^2 v))^(1/5) without damping.
+// Head-on collisions against closed forms (docs/physics.md, sections 2 and 8): the
+// restitution of the damped Hertz law, and the Hertz contact time
+// 2.868 (m*^2 / (R* E*^2 v))^(1/5) without damping.
 #include <gtest/gtest.h>
 
 #include <cmath>

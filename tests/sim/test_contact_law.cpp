@@ -1,4 +1,5 @@
-// The tangential part of the contact law (SPEC 2.2), called directly and inside a world.
+// The tangential part of the contact law (docs/physics.md, section 3), called directly and
+// inside a world.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -98,7 +99,7 @@ TEST(ContactLaw, HistoryIsProjectedOntoTheNewTangent) {
 }
 
 // In a world: a grain sliding up past its neighbour feels a downward tangential force and
-// both grains get the torque c_i F_t with the same sign (SPEC 2.2).
+// both grains get the torque c_i F_t with the same sign (docs/physics.md, section 3.3).
 TEST(ContactLaw, TorquesOnBothGrainsAreLeverTimesTangentialForce) {
   sim::Scene s = isolated_scene();
   const double ra = 0.002, rb = 0.0025, overlap = 1e-5;

@@ -46,8 +46,8 @@ struct Grains {
             .fx = fx.data(), .fy = fy.data(), .torque = tq.data(), .inv_mass = im.data(), .inv_inertia = ii.data(),
             .x_ref = xr.data(), .y_ref = yr.data()};
   }
-  // The update of grain k written out, in the order of SPEC 2.4; returns its squared
-  // displacement from the reference position.
+  // The update of grain k written out, in the order of docs/physics.md, section 6; returns
+  // its squared displacement from the reference position.
   double step_one(std::size_t k, double h, double dt) {
     vx[k] = vx[k] + (h * fx[k]) * im[k];
     vy[k] = vy[k] + (h * fy[k]) * im[k];

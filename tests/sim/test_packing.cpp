@@ -1,4 +1,5 @@
-// Packing (SPEC 2.6): counts from phi, the realised phi, no deep overlaps, determinism.
+// Packing (docs/scene.md, section 5): counts from phi, the realised phi, no deep overlaps,
+// determinism.
 #include <gtest/gtest.h>
 
 #include <cmath>

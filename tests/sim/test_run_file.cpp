@@ -1,5 +1,5 @@
-// The HDF5 run file (SPEC 4): round trip through RunWriter and RunReader, the `.part`
-// rename, replay order, bad files, and a writer killed with SIGKILL.
+// The HDF5 run file (docs/run_file.md): round trip through RunWriter and RunReader, the
+// `.part` rename, replay order, bad files, and a writer killed with SIGKILL.
 #include <gtest/gtest.h>
 
 #include <signal.h>
@@ -296,7 +296,7 @@ TEST_F(RunFileTest, RoundTripKeepsEveryField) {
   EXPECT_THROW(reader.read_frame(6), std::out_of_range);
 }
 
-TEST_F(RunFileTest, LayoutMatchesSpec) {
+TEST_F(RunFileTest, LayoutMatchesTheDocumentedOne) {
   const fs::path path = dir_ / "run.h5";
   write_run(path, make_run(3));
   const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
@@ -329,7 +329,7 @@ TEST_F(RunFileTest, LayoutMatchesSpec) {
     H5Tclose(t);
     H5Dclose(ds);
   }
-  // Signedness where SPEC 4 fixes it.
+  // Signedness where docs/run_file.md, section 1, fixes it.
   for (auto [name, sign] : {std::pair{"/contacts/body_a", H5T_SGN_NONE}, std::pair{"/contacts/body_b", H5T_SGN_2},
                             std::pair{"/bodies/kind", H5T_SGN_NONE}, std::pair{"/frames/step", H5T_SGN_2}}) {
     const hid_t ds = H5Dopen2(f, name, H5P_DEFAULT);

@@ -1,6 +1,6 @@
-// Scene file loading (SPEC 3): defaults are the reference case of SPEC 2.5, every class of
-// bad input is an InputError naming file, key and value, --set overrides go through the
-// same checks, and scene_to_toml loads back to the same Scene.
+// Scene file loading (docs/scene.md): defaults are the reference case (docs/scene.md,
+// section 3), every class of bad input is an InputError naming file, key and value, --set
+// overrides go through the same checks, and scene_to_toml loads back to the same Scene.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -114,9 +114,9 @@ void expect_same_scene(const Scene& a, const Scene& b) {
 
 // --- defaults -----------------------------------------------------------------------------
 
-TEST(SceneLoader, EmptyFileIsTheReferenceCaseOfSpec25) {
+TEST(SceneLoader, EmptyFileIsTheReferenceCase) {
   const Scene s = load_scene_string("", "empty.toml");
-  // Values typed from SPEC 2.5, not from scene.hpp.
+  // Values typed from the reference study's base case, not from scene.hpp.
   EXPECT_DOUBLE_EQ(s.cell.width, 0.400);
   EXPECT_DOUBLE_EQ(s.cell.height, 0.400);
   EXPECT_DOUBLE_EQ(s.grains.diameters[0], 0.004);
@@ -171,9 +171,9 @@ TEST(SceneLoader, EmptyFileIsTheReferenceCaseOfSpec25) {
   expect_same_scene(s, Scene{});
 }
 
-TEST(SceneLoader, SpecExampleLoadsToTheDefaults) {
-  // SPEC 3's example file, verbatim values: the same scene as an empty file.
-  const char* spec = R"(
+TEST(SceneLoader, EveryReferenceValueWrittenOutLoadsToTheDefaults) {
+  // Every key of every section with its reference value: the same scene as an empty file.
+  const char* full = R"(
 [cell]
 width = 0.400
 height = 0.400
@@ -230,7 +230,7 @@ frames = true
 contacts = true
 events = true
 )";
-  expect_same_scene(load_scene_string(spec, "spec.toml"), Scene{});
+  expect_same_scene(load_scene_string(full, "reference.toml"), Scene{});
 }
 
 TEST(SceneLoader, IntegersAreAcceptedWhereFloatsAreWanted) {
@@ -462,7 +462,7 @@ TEST(SceneToToml, DefaultSceneRoundTripsAndPrintsEveryKey) {
         "[materials.glass]", "[contacts]", "[basal]", "[run]", "[output]", "duration = \"travel\"", "dt = 3.2e-6",
         "scale = 1.0", "file = \"\"", "dt_safety = 0.1", "skin = ", "max_overlap = 0.2", "youngs_modulus = 6.4e10"})
     EXPECT_NE(text.find(part), std::string::npos) << part << " not in:\n" << text;
-  // SPEC 3's order of sections.
+  // The order of sections of docs/scene.md, section 2.
   EXPECT_LT(text.find("[cell]"), text.find("[grains]"));
   EXPECT_LT(text.find("[grains]"), text.find("[intruder]"));
   EXPECT_LT(text.find("[walls]"), text.find("[materials.polyurethane]"));

@@ -1,5 +1,6 @@
-// The skips of SPEC 7 other than sleeping are exact under the model: turning each one off
-// (doing the work anyway) must give the same numbers to the last bit.
+// The skips of docs/performance.md, section 1, other than sleeping are exact under the
+// model: turning each one off (doing the work anyway) must give the same numbers to the
+// last bit.
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -1,7 +1,8 @@
-// Sleeping (SPEC 7): with both thresholds at zero a grain sleeps only when it is exactly at
-// rest (held, omega = 0, torque = 0), so a run with sleeping must give the same state, the
-// same frames and the same events to the last bit as a run without it; and each wake-up
-// rule (a contact made, a load above static friction, a torque) must fire on time.
+// Sleeping (docs/performance.md, section 1.1): with both thresholds at zero a grain sleeps
+// only when it is exactly at rest (held, omega = 0, torque = 0), so a run with sleeping
+// must give the same state, the same frames and the same events to the last bit as a run
+// without it; and each wake-up rule (a contact made, a load above static friction, a
+// torque) must fire on time.
 #include <gtest/gtest.h>
 
 #include <cmath>

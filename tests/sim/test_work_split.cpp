@@ -43,8 +43,8 @@ TEST(WorkSplit, EqualSharesAtFirstAndRangesTile) {
 }
 
 TEST(WorkSplit, CutsFallOnMultiplesOfEightItems) {
-  // A range that starts on an odd item starts off the arrays' 16-byte alignment: on this
-  // VM that alone made a streaming loop 1.25x slower on the second thread.
+  // A range that starts on an odd item starts off the arrays' 16-byte alignment, which
+  // alone makes a streaming loop about 1.25x slower on that thread.
   WorkSplit split;
   split.start(3);
   std::int64_t b, e;

@@ -1,5 +1,6 @@
-// Chain extraction on hand-built bearing networks (SPEC 5): greedy strongest admissible
-// link, turning-angle limit, no repeated grain, walls and intruder excluded, bearing rule.
+// Chain extraction on hand-built bearing networks (docs/chains.md, section 1.2): greedy
+// strongest admissible link, turning-angle limit, no repeated grain, walls and intruder
+// excluded, bearing rule.
 #include <gtest/gtest.h>
 
 #include <cmath>

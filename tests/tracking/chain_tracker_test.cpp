@@ -1,6 +1,7 @@
-// Chain identity across hand-built frame sequences (SPEC 5): formation, breaks at the
-// first missing link, grown / seen-shorter chains, chains sharing their first grain,
-// minimum lifetime, stride and window, orientation, creep of a broken chain.
+// Chain identity across hand-built frame sequences (docs/chains.md, section 1.3):
+// formation, breaks at the first missing link, grown / seen-shorter chains, chains sharing
+// their first grain, minimum lifetime, stride and window, orientation, creep of a broken
+// chain.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -145,8 +145,8 @@ TEST_F(TrackChainsCli, InSituAndOfflineReportsAreIdentical) {
   }
 }
 
-// The SPEC columns of the report files, in order.
-TEST_F(TrackChainsCli, ReportFilesStartWithTheSpecColumns) {
+// The stable columns of the report files (docs/chains.md, section 2), in order.
+TEST_F(TrackChainsCli, ReportFilesStartWithTheStableColumns) {
   test::SyntheticRun syn({.columns = 12, .rows = 12, .frames = 30});
   apps::ChainReportOptions opt;
   opt.print_summary = false;
