@@ -7,9 +7,9 @@
 #include <cmath>
 #include <iterator>
 #include <map>
-#include <numbers>
 #include <stdexcept>
 
+#include "apps/network_drawing.hpp"
 #include "apps/plot.hpp"
 
 namespace chainscope::apps {
@@ -38,8 +38,6 @@ std::shared_ptr<const NetworkSnapshot> NetworkSnapshot::capture(const sim::Frame
 }
 
 namespace {
-
-constexpr double kPi = std::numbers::pi;
 
 void set_rgb(cairo_t* cr, double r, double g, double b, double a = 1.0) { cairo_set_source_rgba(cr, r, g, b, a); }
 
@@ -77,8 +75,9 @@ void draw_chain_on_network(const sim::RunInfo& info, const NetworkSnapshot& snap
 
   const int width = 900, caption = 48, height = width + caption;
   const double scale = width / side;  // px per m
-  auto X = [&](double x) { return (x - x0) * scale; };
-  auto Y = [&](double y) { return caption + (y1 - y) * scale; };
+  const PictureView view{.xmin = x0, .ymax = y1, .scale = scale, .left = 0.0, .top = static_cast<double>(caption)};
+  auto X = [&](double x) { return view.x(x); };
+  auto Y = [&](double y) { return view.y(y); };
 
   std::vector<std::uint32_t> label(bodies, 0);
   for (std::size_t k = 0; k < chain.size(); ++k) label[chain.bodies[k]] = static_cast<std::uint32_t>(k + 1);
@@ -101,25 +100,19 @@ void draw_chain_on_network(const sim::RunInfo& info, const NetworkSnapshot& snap
   cairo_clip(cr);
 
   auto out = std::back_inserter(csv);
-  // Grains.
+  // Grains in the view, the chain's highlighted.
+  std::vector<Disk> disks;
   for (std::size_t b = 0; b < bodies; ++b) {
     if (static_cast<std::int64_t>(b) == intruder) continue;
     const double r = info.bodies.radius[b];
     if (!in_view(px(b), py(b), r)) continue;
-    cairo_new_sub_path(cr);
-    cairo_arc(cr, X(px(b)), Y(py(b)), r * scale, 0, 2 * kPi);
-    if (label[b]) set_rgb(cr, 0.98, 0.80, 0.80);
-    else set_rgb(cr, 0.92, 0.92, 0.92);
-    cairo_fill_preserve(cr);
-    set_rgb(cr, 0.6, 0.6, 0.6);
-    cairo_set_line_width(cr, 1.0);
-    cairo_stroke(cr);
+    disks.push_back({px(b), py(b), r, label[b] != 0});
     fmt::format_to(out, "{},{},grain,{},,{},{},,,{},,,{}\n", instant, snap.time, b, pos[2 * b], pos[2 * b + 1], r,
                    label[b]);
   }
-  // Contacts: centre to centre (contact point for walls and the intruder); width grows as
-  // sqrt(f / f_max) over the view, as in apps/figure_network.cpp, so that the strong links
-  // near the intruder do not swamp the picture; bearing orange over dissipative navy.
+  draw_disks(cr, view, disks, grain_outline_px(d_g, scale));
+  // Contacts with an end in the view: centre to centre (contact point for walls and the
+  // intruder), dissipative first, then bearing; f_max is taken over the view.
   auto end_point = [&](std::int64_t body, const NetworkSnapshot::Link& l, double& x, double& y) {
     if (body >= 0 && body != intruder) {
       x = px(static_cast<std::size_t>(body));
@@ -130,32 +123,27 @@ void draw_chain_on_network(const sim::RunInfo& info, const NetworkSnapshot& snap
     }
   };
   double fmax = 0.0;
+  std::vector<ContactStroke> contacts;
+  std::vector<const NetworkSnapshot::Link*> drawn;
   for (const auto& l : snap.links) {
-    double xa, ya, xb, yb;
-    end_point(l.a, l, xa, ya);
-    end_point(l.b, l, xb, yb);
-    if (in_view(xa, ya, 0) || in_view(xb, yb, 0)) fmax = std::max(fmax, static_cast<double>(l.force));
+    ContactStroke c{.force = l.force, .bearing = l.bearing};
+    end_point(l.a, l, c.xa, c.ya);
+    end_point(l.b, l, c.xb, c.yb);
+    if (!in_view(c.xa, c.ya, 0) && !in_view(c.xb, c.yb, 0)) continue;
+    fmax = std::max(fmax, c.force);
+    contacts.push_back(c);
+    drawn.push_back(&l);
   }
-  const double wmax = 0.45 * d_g * scale;  // px at f = f_max
-  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
-  for (const bool bearing : {false, true}) {
-    for (const auto& l : snap.links) {
-      if (l.bearing != bearing) continue;
-      double xa, ya, xb, yb;
-      end_point(l.a, l, xa, ya);
-      end_point(l.b, l, xb, yb);
-      if (!in_view(xa, ya, 0) && !in_view(xb, yb, 0)) continue;
-      if (bearing) set_rgb(cr, 1.0, 0.62, 0.10);
-      else set_rgb(cr, 0.10, 0.12, 0.32);
-      cairo_set_line_width(cr, std::max(0.5, fmax > 0.0 ? wmax * std::sqrt(l.force / fmax) : 0.5));
-      cairo_move_to(cr, X(xa), Y(ya));
-      cairo_line_to(cr, X(xb), Y(yb));
-      cairo_stroke(cr);
-      const int k = chain_link(l.a, l.b);
-      fmt::format_to(out, "{},{},contact,{},{},{},{},{},{},,{},{},{}\n", instant, snap.time, l.a, l.b, xa, ya, xb,
-                     yb, l.force, l.bearing ? 1 : 0, k >= 0 ? fmt::format("{}", k) : std::string());
+  draw_contacts(cr, view, contacts, fmax, contact_width_px(d_g, scale), 0.5);
+  for (const bool bearing : {false, true})
+    for (std::size_t k = 0; k < contacts.size(); ++k) {
+      const ContactStroke& c = contacts[k];
+      const auto& l = *drawn[k];
+      if (c.bearing != bearing) continue;
+      const int link = chain_link(l.a, l.b);
+      fmt::format_to(out, "{},{},contact,{},{},{},{},{},{},,{},{},{}\n", instant, snap.time, l.a, l.b, c.xa, c.ya,
+                     c.xb, c.yb, l.force, l.bearing ? 1 : 0, link >= 0 ? fmt::format("{}", link) : std::string());
     }
-  }
   // The chain: its links as a dark red polyline from the intruder's centre, dashed where
   // the link is no longer bearing; labels on the grains.
   std::vector<char> link_ok(chain.size(), 0);
@@ -179,13 +167,7 @@ void draw_chain_on_network(const sim::RunInfo& info, const NetworkSnapshot& snap
   }
   if (intruder >= 0) {
     const auto k = static_cast<std::size_t>(intruder);
-    cairo_new_sub_path(cr);
-    cairo_arc(cr, X(px(k)), Y(py(k)), info.bodies.radius[k] * scale, 0, 2 * kPi);
-    set_rgb(cr, 0.85, 0.1, 0.1, 0.12);
-    cairo_fill_preserve(cr);
-    set_rgb(cr, 0.85, 0.1, 0.1);
-    cairo_set_line_width(cr, 3.0);
-    cairo_stroke(cr);
+    draw_intruder(cr, view, px(k), py(k), info.bodies.radius[k]);
   }
   cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
   cairo_set_font_size(cr, std::clamp(0.3 * d_g * scale, 9.0, 18.0));

@@ -5,7 +5,7 @@
 //    marked, and every break aligned at its last-present instant (drag_breaks.csv);
 //  - the chain drawn on the force network just after formation and just after the break,
 //    zoomed on the chain (chain_<ID>_network.csv).
-// Colours follow apps/figure_network.hpp: bearing orange, dissipative navy, intruder red.
+// The force network is drawn by apps/network_drawing.hpp, as in `chainscope render`.
 #pragma once
 #include <cstdint>
 #include <filesystem>

@@ -7,7 +7,9 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
+#include "apps/network_drawing.hpp"
 #include "graph/contact_graph.hpp"
 #include "graph/regions.hpp"
 #include "sim/errors.hpp"
@@ -25,8 +27,9 @@ void draw_network(const sim::RunInfo& info, const sim::Frame& frame, const Netwo
   const double scale = (options.width_px - 2 * margin) / lx;  // px per m
   const int width = options.width_px;
   const int height = static_cast<int>(std::ceil(ly * scale + 2 * margin + caption));
-  auto X = [&](double x) { return margin + (x - box.xmin) * scale; };
-  auto Y = [&](double y) { return margin + caption + (box.ymax - y) * scale; };
+  const PictureView view{.xmin = box.xmin, .ymax = box.ymax, .scale = scale, .left = margin, .top = margin + caption};
+  auto X = [&](double x) { return view.x(x); };
+  auto Y = [&](double y) { return view.y(y); };
 
   graph::ContactGraph cg;
   cg.build(frame, info.bodies, options.network);
@@ -45,50 +48,37 @@ void draw_network(const sim::RunInfo& info, const sim::Frame& frame, const Netwo
   cairo_rectangle(cr, X(box.xmin), Y(box.ymax), lx * scale, ly * scale);
   cairo_stroke(cr);
 
-  // Grains: pale disks with a thin outline.
-  const double outline = std::clamp(0.03 * info.scene.mean_grain_diameter() * scale, 0.2, 1.0);
-  for (std::size_t i = 0; i < bodies; ++i) {
-    if (static_cast<std::int64_t>(i) == cg.intruder()) continue;
-    cairo_new_sub_path(cr);
-    cairo_arc(cr, X(p[2 * i]), Y(p[2 * i + 1]), info.bodies.radius[i] * scale, 0, 2 * M_PI);
-  }
-  cairo_set_source_rgb(cr, 0.90, 0.90, 0.90);
-  cairo_fill_preserve(cr);
-  cairo_set_source_rgb(cr, 0.62, 0.62, 0.62);
-  cairo_set_line_width(cr, outline);
-  cairo_stroke(cr);
+  const double d_g = info.scene.mean_grain_diameter();
+  std::vector<Disk> disks;
+  disks.reserve(bodies);
+  for (std::size_t i = 0; i < bodies; ++i)
+    if (static_cast<std::int64_t>(i) != cg.intruder()) disks.push_back({p[2 * i], p[2 * i + 1], info.bodies.radius[i]});
+  draw_disks(cr, view, disks, grain_outline_px(d_g, scale));
 
-  // Contacts: width grows as sqrt(f / f_max), so chains near the intruder, 10^3 times the
-  // mean force, do not swamp the picture and weak contacts stay visible.
-  double fmax = 0.0;
-  for (auto [it, end] = boost::edges(cg.graph()); it != end; ++it) fmax = std::max(fmax, double(cg.graph()[*it].force));
-  const double wmax = 0.45 * info.scene.mean_grain_diameter() * scale;  // px at f = f_max
+  // Contacts: from a grain's centre to the other's, or to the contact point of a wall or the
+  // intruder.
   const auto& g = cg.graph();
   auto end_point = [&](graph::Vertex v, const graph::ContactEdge& e, double& x, double& y) {
     if (cg.is_grain(v)) {
       x = p[2 * v];
       y = p[2 * v + 1];
-    } else {  // wall or intruder: the contact point
+    } else {
       x = e.point[0];
       y = e.point[1];
     }
   };
-  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
-  for (bool bearing : {false, true}) {
-    if (bearing) cairo_set_source_rgb(cr, 1.0, 0.62, 0.10);
-    else cairo_set_source_rgb(cr, 0.10, 0.12, 0.32);
-    for (auto [it, end] = boost::edges(g); it != end; ++it) {
-      const auto& e = g[*it];
-      if (e.bearing != bearing) continue;
-      double x0, y0, x1, y1;
-      end_point(boost::source(*it, g), e, x0, y0);
-      end_point(boost::target(*it, g), e, x1, y1);
-      cairo_set_line_width(cr, std::max(0.3, fmax > 0.0 ? wmax * std::sqrt(e.force / fmax) : 0.3));
-      cairo_move_to(cr, X(x0), Y(y0));
-      cairo_line_to(cr, X(x1), Y(y1));
-      cairo_stroke(cr);
-    }
+  double fmax = 0.0;
+  std::vector<ContactStroke> contacts;
+  contacts.reserve(frame.contacts.size());
+  for (auto [it, end] = boost::edges(g); it != end; ++it) {
+    const auto& e = g[*it];
+    fmax = std::max(fmax, double(e.force));
+    ContactStroke c{.force = e.force, .bearing = e.bearing};
+    end_point(boost::source(*it, g), e, c.xa, c.ya);
+    end_point(boost::target(*it, g), e, c.xb, c.yb);
+    contacts.push_back(c);
   }
+  draw_contacts(cr, view, contacts, fmax, contact_width_px(d_g, scale), 0.3);
 
   // Cavity outline: the edges between cavity cells and the rest.
   if (options.show_cavity && cg.intruder() >= 0) {
@@ -121,12 +111,7 @@ void draw_network(const sim::RunInfo& info, const sim::Frame& frame, const Netwo
   // Intruder outline.
   if (cg.intruder() >= 0) {
     const auto k = static_cast<std::size_t>(cg.intruder());
-    cairo_arc(cr, X(p[2 * k]), Y(p[2 * k + 1]), info.bodies.radius[k] * scale, 0, 2 * M_PI);
-    cairo_set_source_rgba(cr, 0.85, 0.1, 0.1, 0.12);
-    cairo_fill_preserve(cr);
-    cairo_set_source_rgb(cr, 0.85, 0.1, 0.1);
-    cairo_set_line_width(cr, 3.0);
-    cairo_stroke(cr);
+    draw_intruder(cr, view, p[2 * k], p[2 * k + 1], info.bodies.radius[k]);
   }
 
   // Caption.

@@ -1,8 +1,8 @@
-// The force-network picture of one frame (the study's force-chain figures): grains as
-// disks, contacts as segments between the centres (or to the contact point, for walls
-// and the intruder) whose width grows with the contact force, bearing contacts light
-// (orange) over dissipative ones dark (navy), the intruder outlined in red and the cavity
-// behind it outlined in blue. PNG or SVG by the file's extension (cairo).
+// The force-network picture of one frame (the study's force-chain figures): the whole cell
+// with its walls, the network drawn by apps/network_drawing.hpp (grains as disks, contacts
+// as segments whose width grows with the contact force, bearing orange over dissipative
+// navy, the intruder in red), the cavity behind the intruder outlined in blue, and a
+// caption. PNG or SVG by the file's extension (cairo).
 #pragma once
 #include <filesystem>
 
