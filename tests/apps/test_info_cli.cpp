@@ -1,26 +1,21 @@
 // `chainscope info` end to end: runs the built binary on good, incomplete and bad files.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 
+#include "common/run_chainscope.hpp"
 #include "sim/run_writer.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using namespace chainscope::sim;
-
-struct Result {
-  int exit_code = -1;
-  std::string out, err;
-};
+using chainscope::test::CliResult;
+using chainscope::test::run_chainscope;
 
 class InfoCli : public ::testing::Test {
  protected:
@@ -33,26 +28,9 @@ class InfoCli : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  static std::string slurp(const fs::path& p) {
-    std::ifstream in(p);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-  }
+  CliResult run(const std::string& args) const { return run_chainscope(args, dir_); }
 
-  Result run(const std::string& args) const {
-    const auto out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    const std::string cmd =
-        "'" + std::string(CHAINSCOPE_BINARY) + "' " + args + " >'" + out.string() + "' 2>'" + err.string() + "'";
-    const int status = std::system(cmd.c_str());
-    Result r;
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = slurp(out);
-    r.err = slurp(err);
-    return r;
-  }
-
-  static std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
+  static std::string quoted(const fs::path& p) { return chainscope::test::quoted(p); }
 
   // A small run: 6 grains (4 small, 2 large) and the intruder, `frames` frames of 3 contacts,
   // a drag sample and two events per frame. Finished unless `finish` is false.
@@ -103,7 +81,7 @@ class InfoCli : public ::testing::Test {
 
 TEST_F(InfoCli, MissingFileExitsOneNamingIt) {
   const fs::path path = dir_ / "absent.h5";
-  const Result r = run("info " + quoted(path));
+  const CliResult r = run("info " + quoted(path));
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find(path.string()), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("no such file"), std::string::npos) << r.err;
@@ -112,7 +90,7 @@ TEST_F(InfoCli, MissingFileExitsOneNamingIt) {
 TEST_F(InfoCli, ForeignFileExitsOneNamingIt) {
   const fs::path path = dir_ / "table.h5";
   std::ofstream(path) << "x,y\n1,2\n";
-  const Result r = run("info " + quoted(path));
+  const CliResult r = run("info " + quoted(path));
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find(path.string()), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("not an HDF5 file"), std::string::npos) << r.err;
@@ -121,7 +99,7 @@ TEST_F(InfoCli, ForeignFileExitsOneNamingIt) {
 TEST_F(InfoCli, ValidFileSummary) {
   const fs::path path = dir_ / "run.h5";
   write_run(path, 5, true);
-  const Result r = run("info " + quoted(path));
+  const CliResult r = run("info " + quoted(path));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("frames            5, t = 0 .. 0.04 s, every 0.01 s"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("complete"), std::string::npos) << r.out;
@@ -132,7 +110,7 @@ TEST_F(InfoCli, ValidFileSummary) {
   EXPECT_NE(r.out.find("0.388 N"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("incomplete"), std::string::npos) << r.out;
 
-  const Result s = run("info --scene " + quoted(path));
+  const CliResult s = run("info --scene " + quoted(path));
   ASSERT_EQ(s.exit_code, 0) << s.err;
   EXPECT_NE(s.out.find("width = 0.1"), std::string::npos) << s.out;
 }
@@ -140,13 +118,13 @@ TEST_F(InfoCli, ValidFileSummary) {
 TEST_F(InfoCli, IncompleteFileSaysUpToWhichFrame) {
   const fs::path path = dir_ / "run.h5";
   write_run(path, 4, false);  // the writer is destroyed without finishing, as after a failure
-  const Result r = run("info " + quoted(fs::path(path.string() + ".part")));
+  const CliResult r = run("info " + quoted(fs::path(path.string() + ".part")));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("incomplete: readable up to frame 3"), std::string::npos) << r.out;
 }
 
 TEST_F(InfoCli, NoArgumentExitsOne) {
-  const Result r = run("info");
+  const CliResult r = run("info");
   EXPECT_EQ(r.exit_code, 1);
 }
 

@@ -1,24 +1,18 @@
 // `chainscope scene` end to end: runs the built binary and checks exit codes and output.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 
+#include "common/run_chainscope.hpp"
 #include "sim/scene_loader.hpp"
 
 namespace chainscope::apps {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct Result {
-  int exit_code = -1;
-  std::string out, err;
-};
 
 class SceneCli : public ::testing::Test {
  protected:
@@ -31,29 +25,12 @@ class SceneCli : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  static std::string slurp(const fs::path& p) {
-    std::ifstream in(p);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-  }
-
   // Runs `chainscope <args>` (args already shell-quoted where needed).
-  Result run(const std::string& args) const {
-    const auto out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    const std::string cmd =
-        "'" + std::string(CHAINSCOPE_BINARY) + "' " + args + " >'" + out.string() + "' 2>'" + err.string() + "'";
-    const int status = std::system(cmd.c_str());
-    Result r;
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = slurp(out);
-    r.err = slurp(err);
-    return r;
-  }
+  test::CliResult run(const std::string& args) const { return test::run_chainscope(args, dir_); }
 
   std::string write(const std::string& name, const std::string& text) const {
     std::ofstream(dir_ / name) << text;
-    return "'" + (dir_ / name).string() + "'";
+    return test::quoted(dir_ / name);
   }
 
   fs::path dir_;
@@ -63,7 +40,7 @@ const std::string kBaseCase = "'" + std::string(CHAINSCOPE_SOURCE_DIR) + "/data/
 
 TEST_F(SceneCli, BadSceneFileExitsOneAndNamesTheKeyOnStderr) {
   const auto file = write("bad.toml", "[contacts]\ngrain_grain = { restitution = 1.5, friction = 1.2 }\n");
-  const Result r = run("scene " + file);
+  const test::CliResult r = run("scene " + file);
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_NE(r.err.find("contacts.grain_grain.restitution"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("1.5"), std::string::npos) << r.err;
@@ -72,13 +49,13 @@ TEST_F(SceneCli, BadSceneFileExitsOneAndNamesTheKeyOnStderr) {
 }
 
 TEST_F(SceneCli, SetOverridesAKeyOfTheDemoScene) {
-  const Result r = run("scene --set basal.scale=0.1");
+  const test::CliResult r = run("scene --set basal.scale=0.1");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("scale = 0.1"), std::string::npos) << r.out;
 }
 
 TEST_F(SceneCli, BaseCasePrintsTheReferenceScene) {
-  const Result r = run("scene " + kBaseCase);
+  const test::CliResult r = run("scene " + kBaseCase);
   EXPECT_EQ(r.exit_code, 0) << r.err;
   // What it prints loads back to the defaults, i.e. the reference case.
   const sim::Scene printed = sim::load_scene_string(r.out, "stdout");
@@ -86,21 +63,21 @@ TEST_F(SceneCli, BaseCasePrintsTheReferenceScene) {
 }
 
 TEST_F(SceneCli, SetAfterOrBeforeTheFileAndBareWords) {
-  const Result r = run("scene --set run.dt=auto " + kBaseCase + " --set intruder.start=[-0.1,0]");
+  const test::CliResult r = run("scene --set run.dt=auto " + kBaseCase + " --set intruder.start=[-0.1,0]");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("dt = \"auto\""), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("start = [-0.1, 0.0]"), std::string::npos) << r.out;
 }
 
 TEST_F(SceneCli, WithoutAFileItPrintsTheDemoScene) {
-  const Result r = run("scene");
+  const test::CliResult r = run("scene");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   const sim::Scene printed = sim::load_scene_string(r.out, "stdout");
   EXPECT_EQ(printed.cell.width, 0.1);  // data/scenes/demo.toml's smaller cell
 }
 
 TEST_F(SceneCli, BadOverrideAndMissingFileExitOne) {
-  Result r = run("scene --set basal.scale=-1");
+  test::CliResult r = run("scene --set basal.scale=-1");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("--set basal.scale=-1"), std::string::npos) << r.err;
   r = run("scene --set basal.scale");
@@ -112,7 +89,7 @@ TEST_F(SceneCli, BadOverrideAndMissingFileExitOne) {
 }
 
 TEST_F(SceneCli, HelpExplainsTheOptions) {
-  const Result r = run("scene --help");
+  const test::CliResult r = run("scene --help");
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_NE(r.out.find("--set"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("KEY=VALUE"), std::string::npos) << r.out;

@@ -6,13 +6,13 @@
 #include <unistd.h>
 
 #include <chrono>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 #include <thread>
 
+#include "common/run_chainscope.hpp"
+#include "common/slurp.hpp"
 #include "sim/errors.hpp"
 #include "sim/run_reader.hpp"
 
@@ -20,17 +20,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using chainscope::test::CliResult;
+using chainscope::test::slurp;
 
 class SimulateCli : public ::testing::Test {
  protected:
@@ -43,16 +34,7 @@ class SimulateCli : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  Result run(const std::string& args) {
-    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    const std::string cmd = std::string(CHAINSCOPE_BINARY) + " " + args + " >" + out.string() + " 2>" + err.string();
-    const int status = std::system(cmd.c_str());
-    Result r;
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = slurp(out);
-    r.err = slurp(err);
-    return r;
-  }
+  CliResult run(const std::string& args) { return chainscope::test::run_chainscope(args, dir_); }
 
   // A tiny scene from a grain file: two grains and the intruder in a 40 mm cell.
   fs::path small_scene(const std::string& extra = "") {
@@ -69,7 +51,7 @@ class SimulateCli : public ::testing::Test {
 
 TEST_F(SimulateCli, RunsASmallSceneAndReportsTheSummary) {
   const auto scene = small_scene();
-  const Result r = run("simulate " + scene.string() + " -o " + (dir_ / "run.h5").string());
+  const CliResult r = run("simulate " + scene.string() + " -o " + (dir_ / "run.h5").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("ns per grain-step"), std::string::npos);
   EXPECT_NE(r.out.find("mean drag"), std::string::npos);
@@ -83,10 +65,10 @@ TEST_F(SimulateCli, RunsASmallSceneAndReportsTheSummary) {
 
 TEST_F(SimulateCli, FrameSkipOffReportsTheFramesBuiltAndDropped) {
   const auto scene = small_scene();
-  const Result on = run("simulate " + scene.string() + " -o " + (dir_ / "on.h5").string());
+  const CliResult on = run("simulate " + scene.string() + " -o " + (dir_ / "on.h5").string());
   ASSERT_EQ(on.exit_code, 0) << on.err;
   EXPECT_EQ(on.out.find("frame skip off"), std::string::npos) << on.out;
-  const Result r = run("simulate " + scene.string() + " --set speed.frame_skip=false -o " + (dir_ / "run.h5").string());
+  const CliResult r = run("simulate " + scene.string() + " --set speed.frame_skip=false -o " + (dir_ / "run.h5").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   // Every step builds a frame; all but the due ones (every frame but the one at t = 0) are dropped.
   long steps = 0, frames = 0, idle = 0;
@@ -103,7 +85,7 @@ TEST_F(SimulateCli, FrameSkipOffReportsTheFramesBuiltAndDropped) {
 TEST_F(SimulateCli, BadKeyExitsOneAndLeavesTheOldFileAlone) {
   std::ofstream(dir_ / "run.h5") << "precious";
   std::ofstream(dir_ / "bad.toml") << "[basal]\nscael = 0.5\n";
-  const Result r = run("simulate " + (dir_ / "bad.toml").string() + " -o " + (dir_ / "run.h5").string());
+  const CliResult r = run("simulate " + (dir_ / "bad.toml").string() + " -o " + (dir_ / "run.h5").string());
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("basal.scael"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("basal.scale"), std::string::npos) << "suggestion: " << r.err;
@@ -114,7 +96,7 @@ TEST_F(SimulateCli, BadKeyExitsOneAndLeavesTheOldFileAlone) {
 TEST_F(SimulateCli, BadOverrideAndBadOptionsExitOne) {
   const auto scene = small_scene();
   EXPECT_EQ(run("simulate " + scene.string() + " --set run.dt=-1 -o " + (dir_ / "a.h5").string()).exit_code, 1);
-  const Result r = run("simulate " + scene.string() + " -o " + (dir_ / "no_such_folder" / "a.h5").string());
+  const CliResult r = run("simulate " + scene.string() + " -o " + (dir_ / "no_such_folder" / "a.h5").string());
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("no_such_folder"), std::string::npos) << r.err;
   EXPECT_EQ(run("simulate " + scene.string() + " --analyze fabrik -o " + (dir_ / "a.h5").string()).exit_code, 1);
@@ -129,7 +111,7 @@ TEST_F(SimulateCli, BlowUpStopsWithExitTwoAndReadableFrames) {
   std::ofstream(dir_ / "scene.toml") << "[cell]\nwidth = 0.04\nheight = 0.04\n[grains]\nfile = \"grains.csv\"\n"
                                         "[intruder]\nenabled = false\n[basal]\nscale = 0.0\n"
                                         "[run]\ndt = 2e-4\nduration = 0.2\nframe_interval = 0.002\n";
-  const Result r = run("simulate " + (dir_ / "scene.toml").string() + " -o " + (dir_ / "run.h5").string());
+  const CliResult r = run("simulate " + (dir_ / "scene.toml").string() + " -o " + (dir_ / "run.h5").string());
   EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
   EXPECT_NE(r.err.find("blow-up at step"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("grains 0 and 1"), std::string::npos) << r.err;

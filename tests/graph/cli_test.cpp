@@ -5,13 +5,11 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 
+#include "common/run_chainscope.hpp"
 #include "frame_builder.hpp"
 #include "sim/run_writer.hpp"
 
@@ -19,25 +17,6 @@ namespace chainscope::apps {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct Result {
-  int code = -1;
-  std::string output;  // stdout and stderr
-};
-
-Result run(const std::string& args) {
-  const fs::path log = fs::temp_directory_path() / ("chainscope_cli_" + std::to_string(::getpid()) + ".log");
-  const std::string cmd = std::string(CHAINSCOPE_BINARY) + " " + args + " > " + log.string() + " 2>&1";
-  const int status = std::system(cmd.c_str());
-  Result r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(log);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  r.output = ss.str();
-  fs::remove(log);
-  return r;
-}
 
 class Cli : public ::testing::Test {
  protected:
@@ -72,81 +51,76 @@ class Cli : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
   fs::path run_file() const { return dir_ / "run.h5"; }
-  // Quoted for the shell (appended piecewise: GCC 12 warns falsely on "'" + s + "'").
-  static std::string q(const fs::path& p) {
-    std::string s(1, '\'');
-    s.append(p.string());
-    s.push_back('\'');
-    return s;
-  }
+  test::CliResult run(const std::string& args) const { return test::run_chainscope(args, dir_); }
+  static std::string q(const fs::path& p) { return test::quoted(p); }
   fs::path dir_;
 };
 
 TEST_F(Cli, FabricDragRenderOnAGoodFile) {
   const fs::path out = dir_ / "out";
-  Result r = run("fabric " + q(run_file()) + " -o " + q(out));
-  ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_NE(r.output.find("frames/s"), std::string::npos) << r.output;
+  test::CliResult r = run("fabric " + q(run_file()) + " -o " + q(out));
+  ASSERT_EQ(r.exit_code, 0) << r.both();
+  EXPECT_NE(r.both().find("frames/s"), std::string::npos) << r.both();
   for (const char* f : {"fabric.csv", "fabric_summary.csv", "chain_length.csv", "cavity.csv", "fabric_networks.png"})
     EXPECT_TRUE(fs::exists(out / "fabric" / f)) << f;
   r = run("drag " + q(run_file()) + " -o " + q(out) + " --window 0.5:1.5");
-  ASSERT_EQ(r.code, 0) << r.output;
+  ASSERT_EQ(r.exit_code, 0) << r.both();
   EXPECT_TRUE(fs::exists(out / "drag" / "drag_summary.csv"));
   EXPECT_TRUE(fs::exists(out / "drag" / "drag.png"));
   r = run("render " + q(run_file()) + " --time 0.42 -o " + q(out / "net.svg"));
-  ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_NE(r.output.find("frame 4 "), std::string::npos) << r.output;  // nearest to 0.42 s is 0.4 s
+  ASSERT_EQ(r.exit_code, 0) << r.both();
+  EXPECT_NE(r.both().find("frame 4 "), std::string::npos) << r.both();  // nearest to 0.42 s is 0.4 s
   EXPECT_TRUE(fs::exists(out / "net.svg"));
   r = run("render " + q(run_file()) + " --time 1 -o " + q(out / "net.png") + " --force total --threshold 0.5");
-  ASSERT_EQ(r.code, 0) << r.output;
+  ASSERT_EQ(r.exit_code, 0) << r.both();
   EXPECT_TRUE(fs::exists(out / "net.png"));
 }
 
 TEST_F(Cli, MissingForeignAndTruncatedFilesExitWith1) {
-  Result r = run("fabric " + q(dir_ / "nope.h5") + " -o " + q(dir_));
-  EXPECT_EQ(r.code, 1) << r.output;
-  EXPECT_NE(r.output.find("nope.h5"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("error"), std::string::npos) << r.output;
+  test::CliResult r = run("fabric " + q(dir_ / "nope.h5") + " -o " + q(dir_));
+  EXPECT_EQ(r.exit_code, 1) << r.both();
+  EXPECT_NE(r.both().find("nope.h5"), std::string::npos) << r.both();
+  EXPECT_NE(r.both().find("error"), std::string::npos) << r.both();
 
   const fs::path foreign = dir_ / "foreign.h5";
   std::ofstream(foreign) << "time,x\n0,1\n";
   r = run("fabric " + q(foreign) + " -o " + q(dir_));
-  EXPECT_EQ(r.code, 1) << r.output;
-  EXPECT_NE(r.output.find("foreign.h5"), std::string::npos) << r.output;
+  EXPECT_EQ(r.exit_code, 1) << r.both();
+  EXPECT_NE(r.both().find("foreign.h5"), std::string::npos) << r.both();
   r = run("drag " + q(foreign) + " -o " + q(dir_));
-  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_EQ(r.exit_code, 1) << r.both();
   r = run("render " + q(foreign) + " --time 0 -o " + q(dir_ / "x.png"));
-  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_EQ(r.exit_code, 1) << r.both();
 
   const fs::path truncated = dir_ / "truncated.h5";
   fs::copy_file(run_file(), truncated);
   fs::resize_file(truncated, fs::file_size(truncated) / 2);
   r = run("fabric " + q(truncated) + " -o " + q(dir_ / "t"));
-  EXPECT_EQ(r.code, 1) << r.output;
-  EXPECT_NE(r.output.find("truncated.h5"), std::string::npos) << r.output;
+  EXPECT_EQ(r.exit_code, 1) << r.both();
+  EXPECT_NE(r.both().find("truncated.h5"), std::string::npos) << r.both();
   r = run("drag " + q(truncated) + " -o " + q(dir_ / "t"));
-  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_EQ(r.exit_code, 1) << r.both();
 }
 
 TEST_F(Cli, BadOptionValuesExitWith1) {
   const std::string f = "fabric " + q(run_file()) + " -o " + q(dir_ / "o") + " ";
   for (const char* bad : {"--regions 0x3", "--regions three", "--roi 0", "--roi 1.5", "--force tangential",
                           "--threshold -2", "--threshold big", "--window 5:1", "--window 3", "--stride 0"}) {
-    const Result r = run(f + bad);
-    EXPECT_EQ(r.code, 1) << bad << "\n" << r.output;
-    EXPECT_FALSE(r.output.empty()) << bad;
+    const test::CliResult r = run(f + bad);
+    EXPECT_EQ(r.exit_code, 1) << bad << "\n" << r.both();
+    EXPECT_FALSE(r.both().empty()) << bad;
   }
-  Result r = run("render " + q(run_file()) + " --time 0 -o " + q(dir_ / "net.jpg"));
-  EXPECT_EQ(r.code, 1) << r.output;
-  EXPECT_NE(r.output.find(".png or .svg"), std::string::npos) << r.output;
+  test::CliResult r = run("render " + q(run_file()) + " --time 0 -o " + q(dir_ / "net.jpg"));
+  EXPECT_EQ(r.exit_code, 1) << r.both();
+  EXPECT_NE(r.both().find(".png or .svg"), std::string::npos) << r.both();
   r = run("render " + q(run_file()) + " -o " + q(dir_ / "net.png"));  // no --time
-  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_EQ(r.exit_code, 1) << r.both();
   // The run file is never overwritten: a picture named like it is refused before anything is written.
   const auto size = fs::file_size(run_file());
   const fs::path svg_named = dir_ / "run.svg";
   fs::copy_file(run_file(), svg_named);
   r = run("render " + q(svg_named) + " --time 0 -o " + q(svg_named));
-  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_EQ(r.exit_code, 1) << r.both();
   EXPECT_EQ(fs::file_size(svg_named), size);
 }
 

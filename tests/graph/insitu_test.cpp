@@ -5,12 +5,11 @@
 #include <unistd.h>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include "apps/report_drag.hpp"
 #include "apps/report_fabric.hpp"
+#include "common/slurp.hpp"
 #include "demo_scene.hpp"
 #include "sim/run_reader.hpp"
 #include "sim/run_writer.hpp"
@@ -22,12 +21,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using test::slurp;
 
 TEST(InSitu, SameReportsAsOffline) {
   const fs::path dir = fs::temp_directory_path() / ("chainscope_insitu_" + std::to_string(::getpid()));

@@ -3,19 +3,16 @@
 // then `chainscope track-chains` reads the written file. Every file of chains/ (CSV and
 // PNG) must match byte for byte.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <cstdio>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include <fmt/core.h>
 
 #include "apps/chains_report.hpp"
+#include "common/run_chainscope.hpp"
+#include "common/slurp.hpp"
 #include "demo_scene.hpp"
 #include "sim/run_writer.hpp"
 #include "sim/scene_loader.hpp"
@@ -26,12 +23,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using test::slurp;
 
 TEST(ChainsInSitu, DemoRunGivesTheSameReportInSituAndOffline) {
   const fs::path dir = fs::temp_directory_path() / ("chainscope_chains_insitu_" + std::to_string(::getpid()));
@@ -58,10 +50,9 @@ TEST(ChainsInSitu, DemoRunGivesTheSameReportInSituAndOffline) {
   }
   EXPECT_GT(chains, 0u) << "the demo run should form chains within 0.2 s";
   EXPECT_GT(broken, 0u) << "and break some";  // 10 chains, 5 broken when written
-  const std::string cmd = std::string("'") + CHAINSCOPE_BINARY + "' track-chains '" + (dir / "run.h5").string() +
-                          "' -o '" + (dir / "offline").string() + "' >'" + (dir / "out.txt").string() + "' 2>&1";
-  const int status = std::system(cmd.c_str());
-  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << slurp(dir / "out.txt");
+  const test::CliResult r =
+      test::run_chainscope("track-chains '" + (dir / "run.h5").string() + "' -o '" + (dir / "offline").string() + "'", dir);
+  ASSERT_EQ(r.exit_code, 0) << r.both();
   std::size_t files = 0;
   for (const auto& e : fs::directory_iterator(dir / "insitu" / "chains")) {
     ++files;
@@ -80,20 +71,20 @@ TEST(ChainsInSitu, SimulateAnalyzeChainsEqualsTrackChains) {
   const fs::path dir = fs::temp_directory_path() / ("chainscope_chains_cli_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir / "insitu");
+  test::CliResult last;
   auto sh = [&](const std::string& args) {
-    const std::string cmd = std::string("'") + CHAINSCOPE_BINARY + "' " + args + " >'" + (dir / "out.txt").string() + "' 2>&1";
-    const int status = std::system(cmd.c_str());
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    last = test::run_chainscope(args, dir);
+    return last.exit_code;
   };
   ASSERT_EQ(sh("simulate --help"), 0);
-  if (slurp(dir / "out.txt").find("--analyze") == std::string::npos) GTEST_SKIP() << "simulate has no --analyze yet";
+  if (last.both().find("--analyze") == std::string::npos) GTEST_SKIP() << "simulate has no --analyze yet";
   const std::string run = fmt::format("'{}'", (dir / "run.h5").string());
   ASSERT_EQ(sh("simulate -o " + run + " --set run.duration=0.2 --set run.frame_interval=0.005 --analyze chains "
                "--report-dir '" + (dir / "insitu").string() + "'"),
             0)
-      << slurp(dir / "out.txt");
-  EXPECT_NE(slurp(dir / "out.txt").find("chains found"), std::string::npos) << slurp(dir / "out.txt");
-  ASSERT_EQ(sh("track-chains " + run + " -o '" + (dir / "offline").string() + "'"), 0) << slurp(dir / "out.txt");
+      << last.both();
+  EXPECT_NE(last.both().find("chains found"), std::string::npos) << last.both();
+  ASSERT_EQ(sh("track-chains " + run + " -o '" + (dir / "offline").string() + "'"), 0) << last.both();
   std::size_t files = 0;
   for (const auto& e : fs::directory_iterator(dir / "insitu" / "chains")) {
     ++files;

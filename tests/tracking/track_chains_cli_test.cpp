@@ -2,19 +2,18 @@
 // in-situ (the sink fed the live stream) and offline (the same stream written to a run
 // file, then `chainscope track-chains`) are the same files, byte for byte.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 #include <tuple>
 
 #include <fmt/core.h>
 
 #include "apps/chains_report.hpp"
+#include "common/run_chainscope.hpp"
+#include "common/slurp.hpp"
 #include "sim/run_writer.hpp"
 #include "tracking/synthetic_run.hpp"
 
@@ -23,17 +22,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int code = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using test::slurp;
 
 class TrackChainsCli : public ::testing::Test {
  protected:
@@ -46,22 +35,13 @@ class TrackChainsCli : public ::testing::Test {
   void TearDown() override {
     if (!HasFailure()) fs::remove_all(dir_);
   }
-  Result run(const std::string& args) const {
-    const std::string cmd = std::string("'") + CHAINSCOPE_BINARY + "' " + args + " >'" + (dir_ / "out.txt").string() +
-                            "' 2>'" + (dir_ / "err.txt").string() + "'";
-    const int status = std::system(cmd.c_str());
-    Result r;
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = slurp(dir_ / "out.txt");
-    r.err = slurp(dir_ / "err.txt");
-    return r;
-  }
+  test::CliResult run(const std::string& args) const { return test::run_chainscope(args, dir_); }
   fs::path dir_;
 };
 
 TEST_F(TrackChainsCli, MissingRunFileIsBadInput) {
   const auto r = run("track-chains '" + (dir_ / "no_such_run.h5").string() + "' -o '" + dir_.string() + "'");
-  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_NE(r.err.find("no_such_run.h5"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("error"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir_ / "chains" / "chains.csv"));
@@ -70,7 +50,7 @@ TEST_F(TrackChainsCli, MissingRunFileIsBadInput) {
 TEST_F(TrackChainsCli, ForeignFileIsBadInput) {
   std::ofstream(dir_ / "notes.h5") << "this is not an HDF5 run file\n";
   const auto r = run("track-chains '" + (dir_ / "notes.h5").string() + "' -o '" + dir_.string() + "'");
-  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_NE(r.err.find("notes.h5"), std::string::npos) << r.err;
 }
 
@@ -82,15 +62,15 @@ TEST_F(TrackChainsCli, BadOptionsAreBadInput) {
   }
   const std::string file = "'" + (dir_ / "small.h5").string() + "' -o '" + dir_.string() + "'";
   auto r = run("track-chains " + file + " --theta-max 200");
-  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_NE(r.err.find("theta-max"), std::string::npos) << r.err;
   r = run("track-chains " + file + " --window 5:1");
-  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_NE(r.err.find("--window 5:1"), std::string::npos) << r.err;
   r = run("track-chains " + file + " --stride 0");
-  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_EQ(r.exit_code, 1) << r.err;
   r = run("track-chains " + file);
-  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.exit_code, 0) << r.err;
 }
 
 // Every file of DIR/chains/ in `a` has a byte-identical twin in `b`, and vice versa.
@@ -132,7 +112,7 @@ TEST_F(TrackChainsCli, InSituAndOfflineReportsAreIdentical) {
     ASSERT_TRUE(report.totals().drawn_chain.has_value());
     // Offline: the command on the file.
     const auto r = run("track-chains '" + (dir_ / "syn.h5").string() + "' -o '" + offline.string() + "' " + flags);
-    ASSERT_EQ(r.code, 0) << r.err;
+    ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_NE(r.out.find("chains found"), std::string::npos) << r.out;
     expect_same_folder(insitu / "chains", offline / "chains");
     for (const char* f : {"chains.csv", "creep.csv", "creep_mean.csv", "breaks.csv", "creep_mean.png", "drag_breaks.png"})
