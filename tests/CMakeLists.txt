@@ -1,6 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
-# One test executable per module; every *.cpp in tests/<module>/ is part of it.
+# One test executable per module: tests/<module>/ tests <module>/, and every *.cpp in it is
+# part of test_<module>. Helpers and fixtures shared by several modules are in tests/common/.
 foreach(module sim graph tracking apps)
   file(GLOB _tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
   if(_tests)

@@ -15,7 +15,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "frame_builder.hpp"
+#include "common/frame_builder.hpp"
 #include "graph/cavity.hpp"
 
 namespace chainscope::graph {

@@ -12,7 +12,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "frame_builder.hpp"
+#include "common/frame_builder.hpp"
 #include "graph/chain_length.hpp"
 #include "graph/contact_graph.hpp"
 #include "sim/errors.hpp"

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "frame_builder.hpp"
+#include "common/frame_builder.hpp"
 #include "graph/contact_graph.hpp"
 #include "graph/fabric.hpp"
 

@@ -1,7 +1,7 @@
 // Regions and ROI (docs/analyses.md, section 4): numbering, border convention, ROI membership.
 #include <gtest/gtest.h>
 
-#include "frame_builder.hpp"
+#include "common/frame_builder.hpp"
 #include "graph/regions.hpp"
 #include "sim/errors.hpp"
 

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "tracking/chain_fixture.hpp"
+#include "common/chain_fixture.hpp"
 #include "tracking/chain_tracker.hpp"
 #include "tracking/creep.hpp"
 

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "tracking/break_drag.hpp"
-#include "tracking/chain_fixture.hpp"
+#include "common/chain_fixture.hpp"
 #include "tracking/chain_tracker.hpp"
 #include "tracking/creep.hpp"
 

@@ -13,7 +13,7 @@
 #include "apps/report_drag.hpp"
 #include "apps/report_fabric.hpp"
 #include "apps/report_options.hpp"
-#include "frame_builder.hpp"
+#include "common/frame_builder.hpp"
 #include "sim/errors.hpp"
 
 namespace chainscope::apps {

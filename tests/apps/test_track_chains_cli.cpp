@@ -15,7 +15,7 @@
 #include "common/run_chainscope.hpp"
 #include "common/slurp.hpp"
 #include "sim/run_writer.hpp"
-#include "tracking/synthetic_run.hpp"
+#include "common/synthetic_run.hpp"
 
 namespace chainscope {
 namespace {
@@ -155,7 +155,7 @@ namespace {
 
 // Not a test: writes a synthetic run file for timing `track-chains` (docs/chains.md).
 // CHAINSCOPE_SYNTHETIC_RUN=path [CHAINSCOPE_SYNTHETIC_SIDE=89] [CHAINSCOPE_SYNTHETIC_FRAMES=300]
-//   test_tracking --gtest_also_run_disabled_tests --gtest_filter='*WriteSyntheticRun'
+//   test_apps --gtest_also_run_disabled_tests --gtest_filter='*WriteSyntheticRun'
 TEST(SyntheticRunFile, DISABLED_WriteSyntheticRun) {
   const char* path = std::getenv("CHAINSCOPE_SYNTHETIC_RUN");
   if (!path) GTEST_SKIP() << "set CHAINSCOPE_SYNTHETIC_RUN to the file to write";

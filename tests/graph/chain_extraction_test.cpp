@@ -8,7 +8,7 @@
 
 #include "graph/contact_graph.hpp"
 #include "graph/chain_extraction.hpp"
-#include "tracking/chain_fixture.hpp"
+#include "common/chain_fixture.hpp"
 
 namespace chainscope {
 namespace {

@@ -10,7 +10,7 @@
 #include <string>
 
 #include "common/run_chainscope.hpp"
-#include "frame_builder.hpp"
+#include "common/frame_builder.hpp"
 #include "sim/run_writer.hpp"
 
 namespace chainscope::apps {
