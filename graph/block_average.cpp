@@ -1,20 +1,15 @@
 #include "graph/block_average.hpp"
 
+#include <boost/math/distributions/chi_squared.hpp>
+
 #include <cmath>
 #include <vector>
 
 namespace chainscope::graph {
 
 double chi_square_quantile_99(std::size_t dof) {
-  static constexpr double kTable[] = {6.634897, 9.210340,  11.344867, 13.276704, 15.086272,
-                                      16.811894, 18.475307, 20.090235, 21.665994, 23.209251};
   if (dof == 0) return 0.0;
-  if (dof <= 10) return kTable[dof - 1];
-  const double k = static_cast<double>(dof);
-  const double z = 2.3263478740408408;  // standard normal 99 % quantile
-  const double a = 2.0 / (9.0 * k);
-  const double c = 1.0 - a + z * std::sqrt(a);
-  return k * c * c * c;
+  return boost::math::quantile(boost::math::chi_squared(static_cast<double>(dof)), 0.99);
 }
 
 BlockAverage block_average(std::span<const double> series) {

@@ -28,7 +28,7 @@ struct BlockAverage {
 BlockAverage block_average(std::span<const double> series);
 
 // 99 % quantile of the chi-square distribution with `dof` >= 1 degrees of freedom
-// (table to 10, Wilson-Hilferty above; relative error below 1e-3 there).
+// (Boost.Math); 0 for dof = 0.
 double chi_square_quantile_99(std::size_t dof);
 
 }  // namespace chainscope::graph

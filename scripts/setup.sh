@@ -3,7 +3,7 @@
 set -euo pipefail
 packages=(
   build-essential cmake pkg-config git
-  libboost-graph-dev libeigen3-dev libhdf5-dev hdf5-tools
+  libboost-graph-dev libboost-math-dev libeigen3-dev libhdf5-dev hdf5-tools
   libgtest-dev libgmock-dev libbenchmark-dev
   libtomlplusplus-dev libcli11-dev libfmt-dev libcairo2-dev libomp-dev
   python3 python3-h5py python3-numpy

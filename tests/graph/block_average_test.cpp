@@ -98,7 +98,7 @@ TEST(BlockAverage, ShortAndConstantSeries) {
 
 TEST(BlockAverage, ChiSquareQuantiles) {
   EXPECT_NEAR(chi_square_quantile_99(1), 6.634897, 1e-6);
-  // Wilson-Hilferty at 30 dof against the tabulated 50.892181.
+  // 30 dof against the tabulated 50.892181.
   EXPECT_NEAR(chi_square_quantile_99(30), 50.892181, 0.05);
 }
 
