@@ -145,7 +145,9 @@ void run_info(const InfoOptions& o) {
                         c.grain_grain.restitution, c.grain_intruder.restitution, c.grain_wall.restitution,
                         c.grain_grain.friction, c.grain_intruder.friction, c.grain_wall.friction));
     const auto& b = scene.basal;
-    row("", fmt::format("basal: dynamic {:.3g}, static {:.3g}, intruder {:.3g}, v' = {:.3g} m/s, scale {:.3g}",
+    row("", fmt::format("basal: rule {}{}, dynamic {:.3g}, static {:.3g}, intruder {:.3g}, v' = {:.3g} m/s, scale {:.3g}",
+                        sim::basal_rule_name(b.rule),
+                        b.rule == sim::BasalRule::kCreep ? fmt::format(" (creep_time {:.3g} s)", b.creep_time) : "",
                         b.grain_dynamic, b.grain_static, b.intruder_dynamic, b.threshold_speed, b.scale));
     const auto& r = scene.run;
     row("", fmt::format("run: duration {}, frame_interval {:.4g} s, drag_interval {:.4g} s",

@@ -253,6 +253,8 @@ struct RunReader::Impl {
     try {
       const toml::table root = toml::parse(text, std::string_view(origin));
       scene.grains.file = root["grains"]["file"].value_or(std::string());
+      // Files written before basal.rule existed ran the Coulomb rule (docs/run_file.md).
+      if (!root["basal"]["rule"]) scene.basal.rule = BasalRule::kCoulomb;
     } catch (const toml::parse_error&) {
       // Parsed fine above; cannot happen. Keep the name empty.
     }

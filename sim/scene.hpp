@@ -9,10 +9,20 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "sim/material.hpp"
 
 namespace chainscope::sim {
+
+// The basal rule below the threshold speed v' (docs/physics.md, section 6): "coulomb"
+// holds a grain while |F_c| <= mu_s m g; "stop" stops it on every step and applies
+// -mu_s m g u/|u| (the study's words, time-step dependent); "creep" is "stop" with the
+// mobility set by basal.creep_time instead of the time step.
+enum class BasalRule { kCoulomb, kStop, kCreep };
+inline const std::vector<std::string_view> kBasalRuleNames{"coulomb", "stop", "creep"};  // in enum order
+inline std::string_view basal_rule_name(BasalRule r) { return kBasalRuleNames[static_cast<std::size_t>(r)]; }
 
 // Restitution and friction of one kind of pair (grain-grain, grain-intruder, grain-wall).
 struct PairContact {
@@ -69,6 +79,8 @@ struct Scene {
     double threshold_speed = 5e-4;  // v', m/s
     double gravity = 9.81;          // g, m/s^2
     double scale = 1.0;             // multiplies the three coefficients; 0 turns basal friction off
+    BasalRule rule = BasalRule::kCoulomb;
+    double creep_time = 3.2e-6;     // s, "creep": a grain below v' moves at (F_c + F_b) creep_time / m
   } basal;
 
   struct Run {
@@ -88,6 +100,9 @@ struct Scene {
     bool sleep = true;            // held, still grains with still neighbours are not integrated
     double sleep_speed = 5e-5;      // m/s: a held grain is still while |omega| r and |torque| r delay / I stay at or below this
     double sleep_delay = 0.0005;   // s: still this long (and its touching neighbours still) before it falls asleep
+    // m/s, basal.rule "stop" or "creep": a grain below v' is still while its mean creep
+    // speed |F_c| creep_time / m stays at or below this (0: only grains without contact force)
+    double sleep_creep_speed = 0.0;
     bool skin_rebuild = true;     // false: rebuild the neighbour list on every step
     bool frictionless_skip = true;  // false: do the tangential work of frictionless pairs anyway
     bool basal_skip = true;       // false: evaluate the basal rule even when basal.scale = 0

@@ -162,12 +162,15 @@ const std::vector<SectionKeys>& schema() {
       {"walls", {"material"}},
       {"materials", {}},  // names are free; each holds kMaterialKeys
       {"contacts", {"grain_grain", "grain_intruder", "grain_wall"}},
-      {"basal", {"grain_dynamic", "grain_static", "intruder_dynamic", "threshold_speed", "gravity", "scale"}},
+      {"basal",
+       {"grain_dynamic", "grain_static", "intruder_dynamic", "threshold_speed", "gravity", "scale", "rule",
+        "creep_time"}},
       {"run",
        {"dt", "dt_safety", "duration", "relax_time", "threads", "frame_interval", "drag_interval", "skin",
         "max_overlap"}},
       {"speed",
-       {"sleep", "sleep_speed", "sleep_delay", "skin_rebuild", "frictionless_skip", "basal_skip", "frame_skip"}},
+       {"sleep", "sleep_speed", "sleep_delay", "sleep_creep_speed", "skin_rebuild", "frictionless_skip", "basal_skip",
+        "frame_skip"}},
       {"output", {"frames", "contacts", "events"}},
   };
   return s;
@@ -260,6 +263,8 @@ class Section {
   void integer(std::string_view k, long long& out, long long lo, long long hi) const;
   void boolean(std::string_view k, bool& out) const;
   void string(std::string_view k, std::string& out) const;
+  // One of `words` (a string); returns its index in `words`, or -1 when the key is absent.
+  int choice(std::string_view k, const std::vector<std::string_view>& words) const;
   // An array of two finite numbers; returns false when the key is absent.
   bool pair(std::string_view k, double& a, double& b, std::string_view what) const;
 
@@ -393,6 +398,19 @@ void Section::string(std::string_view k, std::string& out) const {
   const auto* s = node->as_string();
   if (!s) loader_.fail_type(key(k), *node, "a string (in quotes)");
   out = s->get();
+}
+
+int Section::choice(std::string_view k, const std::vector<std::string_view>& words) const {
+  const auto* node = get(k);
+  if (!node) return -1;
+  std::vector<std::string> quoted;
+  for (const auto w : words) quoted.push_back(fmt::format("\"{}\"", w));
+  const std::string allowed = "one of " + join(quoted);
+  const auto* s = node->as_string();
+  if (!s) loader_.fail_type(key(k), *node, allowed);
+  const auto it = std::find(words.begin(), words.end(), std::string_view(s->get()));
+  if (it == words.end()) loader_.fail(key(k), node, "is not allowed: expected " + allowed);
+  return static_cast<int>(it - words.begin());
 }
 
 bool Section::pair(std::string_view k, double& a, double& b, std::string_view what) const {
@@ -591,6 +609,9 @@ Scene Loader::read(const toml::table& root, std::filesystem::path base_dir) cons
     s.number("threshold_speed", b.threshold_speed, kPositive, "m/s");
     s.number("gravity", b.gravity, kPositive, "m/s^2");
     s.number("scale", b.scale, kNonNegative, {}, "0 turns basal friction off");
+    const int rule = s.choice("rule", kBasalRuleNames);
+    if (rule >= 0) b.rule = static_cast<BasalRule>(rule);
+    s.number("creep_time", b.creep_time, kPositive, "s");
   }
   {
     auto& r = scene.run;
@@ -613,6 +634,7 @@ Scene Loader::read(const toml::table& root, std::filesystem::path base_dir) cons
     s.boolean("sleep", sp.sleep);
     s.number("sleep_speed", sp.sleep_speed, kNonNegative, "m/s", "0 sleeps only grains exactly at rest");
     s.number("sleep_delay", sp.sleep_delay, kNonNegative, "s");
+    s.number("sleep_creep_speed", sp.sleep_creep_speed, kNonNegative, "m/s", "0 sleeps only grains without contact force");
     s.boolean("skin_rebuild", sp.skin_rebuild);
     s.boolean("frictionless_skip", sp.frictionless_skip);
     s.boolean("basal_skip", sp.basal_skip);
@@ -794,6 +816,9 @@ std::string scene_to_toml(const Scene& s) {
   line(out, kv("threshold_speed", num(b.threshold_speed)), "v', m/s");
   line(out, kv("gravity", num(b.gravity)), "m/s^2");
   line(out, kv("scale", num(b.scale)), "multiplies the three coefficients; 0 turns basal friction off");
+  line(out, kv("rule", quote(std::string(basal_rule_name(b.rule)))),
+       "below v': \"coulomb\" (held while |F_c| <= mu_s m g), \"stop\" (the study's words), \"creep\"");
+  line(out, kv("creep_time", num(b.creep_time)), "s, \"creep\": a grain below v' moves at (F_c + F_b) creep_time / m");
 
   const auto& r = s.run;
   out += "\n[run]\n";
@@ -814,6 +839,8 @@ std::string scene_to_toml(const Scene& s) {
   line(out, kv("sleep", boolean(sp.sleep)), "held, still grains with still neighbours are not integrated");
   line(out, kv("sleep_speed", num(sp.sleep_speed)), "m/s, rim speed |omega| r (and |torque| r delay / I) of a still grain");
   line(out, kv("sleep_delay", num(sp.sleep_delay)), "s a grain stays still before it falls asleep");
+  line(out, kv("sleep_creep_speed", num(sp.sleep_creep_speed)),
+       "m/s, \"stop\"/\"creep\": mean creep speed |F_c| creep_time / m of a still grain");
   line(out, kv("skin_rebuild", boolean(sp.skin_rebuild)), "false: rebuild the neighbour list every step");
   line(out, kv("frictionless_skip", boolean(sp.frictionless_skip)), "no tangential work for frictionless pairs");
   line(out, kv("basal_skip", boolean(sp.basal_skip)), "no basal work when basal.scale = 0");

@@ -54,6 +54,8 @@ World::World(const Scene& scene, const std::vector<GrainInit>& grains, double dt
   basal_.dynamic_force = s * scene.basal.grain_dynamic * scene.basal.gravity;
   basal_.static_force = s * scene.basal.grain_static * scene.basal.gravity;
   basal_.threshold_speed = scene.basal.threshold_speed;
+  basal_.rule = scene.basal.rule;
+  basal_.creep_time = scene.basal.rule == BasalRule::kStop ? dt : scene.basal.creep_time;
   max_overlap_ = scene.run.max_overlap;
   speed_ = scene.speed;
   grain_grain_.frictionless_skip = grain_wall_.frictionless_skip = grain_intruder_.frictionless_skip =
@@ -642,6 +644,16 @@ std::int64_t World::finish_piece(std::int64_t begin, std::int64_t end, double h,
   const bool sleep_on = speed_.sleep;
   const double still_speed = speed_.sleep_speed;
   const double delay = speed_.sleep_delay;
+  const bool coulomb = basal.rule == BasalRule::kCoulomb;
+  // A grain below v' is still (and a sleeper stays asleep) while its contact force per unit
+  // mass stays at or below this: "coulomb", mu_s g (it is held); "stop" and "creep", the
+  // sleep creep speed over the creep time (docs/physics.md, section 6.4).
+  const double still_load = coulomb ? basal.static_force : speed_.sleep_creep_speed / basal.creep_time;
+  // Velocity of a grain below v' at the end of the step, per unit (F_c + F_b) / m.
+  const double stop_kick = basal.stop_kick(dt_);
+  const bool applied = !applied_fx_.empty();
+  const double* __restrict afx = applied_fx_.data();
+  const double* __restrict afy = applied_fy_.data();
   std::int64_t bad = std::numeric_limits<std::int64_t>::max();
   const std::uint32_t* __restrict first = p.first_begin.data();
   const std::uint32_t* __restrict second = p.second_begin.data();
@@ -694,13 +706,18 @@ std::int64_t World::finish_piece(std::int64_t begin, std::int64_t end, double h,
         tq += btq[s];
       }
     }
+    if (applied) {
+      fx += afx[k];
+      fy += afy[k];
+    }
     cfx[k] = fx;
     cfy[k] = fy;
     if (!All && asleep[k]) {
-      // A sleeper next to awake grains stays asleep while static friction holds it and its
-      // torque could not turn it past the still speed within the sleep delay; else it
-      // wakes and takes this step as an awake grain (its v = omega = 0 are exact).
-      const double limit = basal.static_force * mass[k];
+      // A sleeper next to awake grains stays asleep while its load stays below the still
+      // load (static friction holds it, or it would creep slower than the sleep creep
+      // speed) and its torque could not turn it past the still speed within the sleep
+      // delay; else it wakes and takes this step as an awake grain (its v = omega = 0 are exact).
+      const double limit = still_load * mass[k];
       const bool holds = basal_on && fx * fx + fy * fy <= limit * limit;
       const bool turns = std::fabs(tq) * ii[k] * rad[k] * delay > still_speed;
       if (holds && !turns) continue;
@@ -720,8 +737,12 @@ std::int64_t World::finish_piece(std::int64_t begin, std::int64_t end, double h,
     gfy[k] = fy;
     held_flag[k] = held;
     if (held) {
+      // "coulomb": F = 0 and stop_kick = 0, so v = 0 exactly; "stop", "creep": stopped, then
+      // kicked so that the next half kick gives (F_c + F_b) creep_time / m.
       vx[k] = 0.0;
       vy[k] = 0.0;
+      vx[k] += stop_kick * fx * im[k];
+      vy[k] += stop_kick * fy * im[k];
     } else {
       vx[k] += h * fx * im[k];
       vy[k] += h * fy * im[k];
@@ -730,9 +751,13 @@ std::int64_t World::finish_piece(std::int64_t begin, std::int64_t end, double h,
     if (sleep_on) {
       // Still: held, and neither turning nor pushed to turn faster than the still speed; or
       // held with no contact load at all (a free spinner: only its angle changes, exactly).
-      const bool unloaded = fx == 0.0 && fy == 0.0 && tq == 0.0 && cfx[k] == 0.0 && cfy[k] == 0.0;
-      const bool still = held && (unloaded || (std::fabs(om[k]) * rad[k] <= still_speed &&
-                                               std::fabs(tq) * ii[k] * rad[k] * delay <= still_speed));
+      // Under "stop" and "creep" a still grain's mean creep speed is at most the sleep creep
+      // speed too ("coulomb": held grains do not move, and a held grain has F = 0).
+      const double limit = still_load * mass[k];
+      const bool creeps = !coulomb && cfx[k] * cfx[k] + cfy[k] * cfy[k] > limit * limit;
+      const bool unloaded = tq == 0.0 && cfx[k] == 0.0 && cfy[k] == 0.0;
+      const bool still = held && !creeps && (unloaded || (std::fabs(om[k]) * rad[k] <= still_speed &&
+                                                          std::fabs(tq) * ii[k] * rad[k] * delay <= still_speed));
       still_steps[k] = still ? std::min<std::uint32_t>(still_steps[k] + 1, 0x7fffffffu) : 0u;
     }
     if (!std::isfinite(vx[k] + vy[k] + om[k])) bad = std::min(bad, k);
@@ -918,11 +943,15 @@ Frame World::make_frame(std::size_t index) const {
   f.velocity.resize(2 * b);
   f.angle.resize(b);
   f.angular_velocity.resize(b);
+  // A grain below v' is stored with the velocity it moves at over the next step, v + dt/2 F/m
+  // (0 for a held grain under "coulomb", whose v and F are 0).
+  const double h = 0.5 * dt_;
   for (std::size_t k = 0; k < n; ++k) {
     f.position[2 * k] = static_cast<float>(g.x[k]);
     f.position[2 * k + 1] = static_cast<float>(g.y[k]);
-    f.velocity[2 * k] = static_cast<float>(g.vx[k]);
-    f.velocity[2 * k + 1] = static_cast<float>(g.vy[k]);
+    const bool stopped = g.held[k] != 0;
+    f.velocity[2 * k] = static_cast<float>(stopped ? g.vx[k] + h * g.fx[k] * g.inv_mass[k] : g.vx[k]);
+    f.velocity[2 * k + 1] = static_cast<float>(stopped ? g.vy[k] + h * g.fy[k] * g.inv_mass[k] : g.vy[k]);
     f.angle[k] = static_cast<float>(g.angle[k]);
     f.angular_velocity[k] = static_cast<float>(g.omega[k]);
   }
@@ -976,14 +1005,27 @@ Frame World::make_frame(std::size_t index) const {
   return f;
 }
 
-bool World::at_rest(double max_rim_speed) const {
+bool World::at_rest(double max_speed) const {
   const GrainStore& g = grains_;
+  const bool coulomb = basal_.rule == BasalRule::kCoulomb;
   for (std::size_t k = 0; k < g.size(); ++k) {
     if (g.asleep[k]) continue;
     if (!g.held[k]) return false;
-    if (std::fabs(g.omega[k]) * g.radius[k] > max_rim_speed) return false;
+    if (std::fabs(g.omega[k]) * g.radius[k] > max_speed) return false;
+    if (!coulomb && std::hypot(g.cfx[k], g.cfy[k]) * basal_.creep_time * g.inv_mass[k] > max_speed) return false;
   }
   return true;
+}
+
+void World::apply_force(std::size_t grain, double fx, double fy) {
+  if (grain >= grains_.size()) throw InputError(fmt::format("apply_force: no grain {} ({} grains)", grain, grains_.size()));
+  if (applied_fx_.empty()) {
+    applied_fx_.assign(grains_.size(), 0.0);
+    applied_fy_.assign(grains_.size(), 0.0);
+  }
+  wake(grain);
+  applied_fx_[grain] = fx;
+  applied_fy_[grain] = fy;
 }
 
 Bodies World::bodies() const {

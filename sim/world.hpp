@@ -80,9 +80,13 @@ class World {
   const std::vector<ContactEvent>& events() const { return events_; }
   void clear_events() { events_.clear(); }
 
-  // True when every grain is held by static basal friction and none turns faster than
-  // `max_rim_speed` (|omega| r, m/s).
-  bool at_rest(double max_rim_speed) const;
+  // True when every awake grain is below v' (held by static friction, or stopped) and none
+  // turns faster than `max_speed` (|omega| r, m/s) or, under "stop" and "creep", creeps
+  // faster on average (|F_c| creep_time / m).
+  bool at_rest(double max_speed) const;
+  // A constant in-plane force on a grain (N), added to its contact force F_c on every step
+  // from now on (for probes and tests: a grain pushed by a known force).
+  void apply_force(std::size_t grain, double fx, double fy);
 
   const GrainStore& grains() const { return grains_; }
   GrainStore& grains() { return grains_; }
@@ -266,6 +270,7 @@ class World {
   enum { kGrainSplit, kPairSplit };
   WorkSplit split_[2];
   BlowUp blow_up_;
+  std::vector<double> applied_fx_, applied_fy_;  // apply_force(); empty when none was applied
 };
 
 }  // namespace chainscope::sim

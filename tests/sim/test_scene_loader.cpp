@@ -98,6 +98,9 @@ void expect_same_scene(const Scene& a, const Scene& b) {
   EXPECT_EQ(a.basal.threshold_speed, b.basal.threshold_speed);
   EXPECT_EQ(a.basal.gravity, b.basal.gravity);
   EXPECT_EQ(a.basal.scale, b.basal.scale);
+  EXPECT_EQ(a.basal.rule, b.basal.rule);
+  EXPECT_EQ(a.basal.creep_time, b.basal.creep_time);
+  EXPECT_EQ(a.speed.sleep_creep_speed, b.speed.sleep_creep_speed);
   EXPECT_EQ(a.run.dt, b.run.dt);
   EXPECT_EQ(a.run.dt_safety, b.run.dt_safety);
   EXPECT_EQ(a.run.duration, b.run.duration);
@@ -284,6 +287,7 @@ TEST(SceneLoaderErrors, WrongTypesNameKeyValueAndExpectedType) {
   expect_error("cell = 3\n", {"`cell`", "3", "table"});
   expect_error("[contacts]\ngrain_wall = 0.7\n", {"contacts.grain_wall", "0.7", "table"});
   expect_error("[run]\nthreads = 2.0\n", {"run.threads", "2.0", "integer"});
+  expect_error("[basal]\nrule = 1\n", {"basal.rule", "1", "one of \"coulomb\", \"stop\", \"creep\""});
 }
 
 struct RangeCase {
@@ -335,6 +339,9 @@ INSTANTIATE_TEST_SUITE_P(
         RangeCase{"[basal]\nscale = -0.5\n", "basal.scale", "-0.5", ">= 0"},
         RangeCase{"[basal]\ngravity = 0\n", "basal.gravity", "0", "> 0"},
         RangeCase{"[basal]\nthreshold_speed = 0\n", "basal.threshold_speed", "0", "> 0"},
+        RangeCase{"[basal]\nrule = \"static\"\n", "basal.rule", "\"static\"", "one of \"coulomb\", \"stop\", \"creep\""},
+        RangeCase{"[basal]\ncreep_time = 0\n", "basal.creep_time", "0", "> 0"},
+        RangeCase{"[speed]\nsleep_creep_speed = -1e-6\n", "speed.sleep_creep_speed", "-1e-6", ">= 0"},
         RangeCase{"[run]\ndt = 0\n", "run.dt", "0", "\"auto\""},
         RangeCase{"[run]\ndt = \"fast\"\n", "run.dt", "\"fast\"", "\"auto\""},
         RangeCase{"[run]\ndt = nan\n", "run.dt", "nan", "> 0"},
@@ -495,7 +502,8 @@ TEST(SceneToToml, NonDefaultSceneRoundTripsExactly) {
   s.contacts.grain_grain = {1.0, 0.0};
   s.contacts.grain_intruder = {0.55, 2.5};
   s.contacts.grain_wall = {0.123456789, 0.987654321};
-  s.basal = {0.3, 0.6, 0.5, 1e-3, 9.80665, 0.0};
+  s.basal = {0.3, 0.6, 0.5, 1e-3, 9.80665, 0.0, BasalRule::kStop, 1e-6};
+  s.speed.sleep_creep_speed = 2.5e-7;
   s.run.dt = std::nullopt;
   s.run.dt_safety = 0.05;
   s.run.duration = 12.5;
