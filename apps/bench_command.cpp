@@ -1,10 +1,14 @@
-// chainscope bench [--quick] [--seeds N [--first-seed K]] [--set KEY=VALUE ...] [-o bench/results/<machine>.csv] [--work-dir DIR] [--keep]
+// chainscope bench [--quick | --scene SCENE.toml] [--rule R]... [--seeds N [--first-seed K] [--compare skips|dt]]
+//                  [--set KEY=VALUE ...] [-o bench/results/<machine>.csv] [--work-dir DIR] [--keep]
+// chainscope bench --combine TABLE.csv... [-o SUMMARY.csv]
 #include <fmt/core.h>
 #include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <memory>
+#include <sstream>
 
 #include "apps/bench_suite.hpp"
 #include "apps/commands.hpp"
@@ -19,6 +23,10 @@ namespace {
 
 struct BenchOptions {
   bool quick = false;
+  std::string scene;                  // a user's bench scene instead of the built-in one
+  std::vector<std::string> rules;     // basal.rule values to run (default: see add_bench_command)
+  std::string compare = "skips";      // the ensemble's comparison
+  std::vector<std::string> combine;   // run tables of earlier ensembles to summarise together
   std::string output;  // default bench/results/<machine>.csv
   std::string machine;
   std::string work_dir;
@@ -44,59 +52,66 @@ Error error_of(const Measured& v, const Measured& ref) {
 }
 
 void print_header() {
-  fmt::print("{:<22} {:>3} {:>9} {:>8} {:>7} {:>6} {:>6} {:>9} {:>7} {:>6} {:>6} {:>6} {:>7} {:>6} {:>6} {:>6} {:>6}\n",
+  fmt::print("{:<34} {:>3} {:>9} {:>8} {:>7} {:>6} {:>6} {:>9} {:>7} {:>6} {:>6} {:>6} {:>7} {:>6} {:>6} {:>6} {:>6}\n",
              "variant", "thr", "dt (s)", "wall (s)", "ns/g-s", "awake", "rebld", "<F_D> N", "err %", "/se", "<Z>",
              "/se", "<rho>", "/se", "L/d_g", "/se", "brk");
+}
+
+// The result a result's errors are read against: the run of its baseline kind with the same
+// rule and seed (itself for a baseline). Throws if it has not been run.
+const BenchResult& baseline_of(const BenchResult& r, const std::vector<BenchResult>& all) {
+  for (const BenchResult& b : all)
+    if (b.variant.rule == r.variant.rule && b.variant.seed == r.variant.seed && b.variant.kind == r.variant.baseline_kind)
+      return b;
+  throw sim::RuntimeFailure(fmt::format("bench: `{}` has no `{}` run to compare with", r.variant.name(), r.variant.baseline_kind));
 }
 
 void print_row(const BenchResult& r, const BenchResult& ref) {
   const Error ef = error_of(r.drag, ref.drag), ez = error_of(r.z, ref.z), er = error_of(r.rho, ref.rho),
               el = error_of(r.length, ref.length);
-  fmt::print("{:<22} {:>3} {:>9.3g} {:>8.1f} {:>7.2f} {:>6.3f} {:>6} {:>9.4g} {:>+7.2f} {:>6.2f} {:>6.3f} {:>6.2f} {:>7.4f} "
+  fmt::print("{:<34} {:>3} {:>9.3g} {:>8.1f} {:>7.2f} {:>6.3f} {:>6} {:>9.4g} {:>+7.2f} {:>6.2f} {:>6.3f} {:>6.2f} {:>7.4f} "
              "{:>6.2f} {:>6.2f} {:>6.2f} {:>6.0f}\n",
-             r.variant.name, r.variant.threads, r.dt, r.wall_seconds, r.ns_per_grain_step, r.awake_fraction, r.rebuilds,
+             r.variant.name(), r.variant.threads, r.dt, r.wall_seconds, r.ns_per_grain_step, r.awake_fraction, r.rebuilds,
              r.drag.value, 100.0 * ef.abs / ref.drag.value, ef.sigmas, r.z.value, ez.sigmas, r.rho.value, er.sigmas,
              r.length.value, el.sigmas, r.breaks.value);
   std::fflush(stdout);
 }
 
-// `group`: rows are read against the first row of their group of this many (0: one group).
-void write_csv(const std::filesystem::path& path, const std::string& machine, const std::vector<BenchResult>& rs,
-               std::size_t group) {
-  CsvWriter w(path, {"machine", "variant", "threads", "overrides", "dt", "grains", "steps", "wall_seconds",
-                     "ns_per_grain_step", "awake_fraction", "rebuilds", "drag_mean", "drag_stderr", "drag_error",
-                     "drag_error_rel", "drag_error_sigmas", "z_mean", "z_stderr", "z_error", "z_error_sigmas", "rho_mean",
-                     "rho_stderr", "rho_error", "rho_error_sigmas", "length_over_dg", "length_stderr", "length_error",
-                     "length_error_sigmas", "breaks", "breaks_error", "breaks_error_sigmas", "seed"});
-  for (std::size_t k = 0; k < rs.size(); ++k) {
-    const BenchResult& r = rs[k];
-    const BenchResult& ref = group > 0 ? rs[k / group * group] : rs.front();
+// Every run with its errors against its baseline. `read_bench_table` reads this back.
+void write_csv(const std::filesystem::path& path, const std::string& machine, const std::vector<BenchResult>& rs) {
+  CsvWriter w(path, {"machine", "variant", "kind", "baseline", "rule", "threads", "overrides", "dt", "grains", "steps",
+                     "wall_seconds", "ns_per_grain_step", "awake_fraction", "rebuilds", "drag_mean", "drag_stderr",
+                     "drag_error", "drag_error_rel", "drag_error_sigmas", "z_mean", "z_stderr", "z_error", "z_error_sigmas",
+                     "rho_mean", "rho_stderr", "rho_error", "rho_error_sigmas", "length_over_dg", "length_stderr",
+                     "length_error", "length_error_sigmas", "breaks", "breaks_error", "breaks_error_sigmas", "seed"});
+  for (const BenchResult& r : rs) {
+    const BenchResult& ref = baseline_of(r, rs);
     std::string sets;
     for (const auto& s : r.variant.overrides) sets += (sets.empty() ? "" : " ") + s;
     const Error ef = error_of(r.drag, ref.drag), ez = error_of(r.z, ref.z), er = error_of(r.rho, ref.rho),
                 el = error_of(r.length, ref.length), eb = error_of(r.breaks, ref.breaks);
-    w.row(machine, r.variant.name, r.variant.threads, sets, r.dt, r.grains, r.steps, r.wall_seconds,
-          r.ns_per_grain_step, r.awake_fraction, r.rebuilds, r.drag.value, r.drag.stderr_, ef.abs, ef.abs / ref.drag.value,
-          ef.sigmas, r.z.value, r.z.stderr_, ez.abs, ez.sigmas, r.rho.value, r.rho.stderr_, er.abs, er.sigmas,
-          r.length.value, r.length.stderr_, el.abs, el.sigmas, r.breaks.value, eb.abs, eb.sigmas, r.variant.seed);
+    w.row(machine, r.variant.name(), r.variant.kind, r.variant.baseline_kind, r.variant.rule, r.variant.threads, sets, r.dt,
+          r.grains, r.steps, r.wall_seconds, r.ns_per_grain_step, r.awake_fraction, r.rebuilds, r.drag.value,
+          r.drag.stderr_, ef.abs, ef.abs / ref.drag.value, ef.sigmas, r.z.value, r.z.stderr_, ez.abs, ez.sigmas,
+          r.rho.value, r.rho.stderr_, er.abs, er.sigmas, r.length.value, r.length.stderr_, el.abs, el.sigmas,
+          r.breaks.value, eb.abs, eb.sigmas, r.variant.seed);
   }
 }
 
-// Run time against error: one panel per observable, |error| in reference standard errors.
+// Run time against error: one panel per observable, |error| in baseline standard errors.
 void draw(const std::filesystem::path& path, const std::vector<BenchResult>& rs) {
   plot::Figure fig(2, 2, 1200, 900);
-  fig.title = "chainscope bench: wall time against error (reference: every skip off, study dt)";
-  const BenchResult& ref = rs.front();
+  fig.title = "chainscope bench: wall time against error (baseline: every skip off, the scene's dt, per rule)";
   const auto panel = [&](int row, int col, const char* title, auto measured) {
     auto& ax = fig.panel(row, col);
     ax.title = title;
     ax.xlabel = "wall time (s)";
-    ax.ylabel = "|error| / reference stderr";
+    ax.ylabel = "|error| / baseline stderr";
     ax.ymin = 0.0;
     std::size_t colour = 0;
     for (const auto& r : rs) {
-      const Error e = error_of(measured(r), measured(ref));
-      auto& l = ax.add_line(fmt::format("{} ({} thr)", r.variant.name, r.variant.threads), {r.wall_seconds},
+      const Error e = error_of(measured(r), measured(baseline_of(r, rs)));
+      auto& l = ax.add_line(fmt::format("{} ({} thr)", r.variant.name(), r.variant.threads), {r.wall_seconds},
                             {std::isfinite(e.sigmas) ? e.sigmas : 0.0});
       l.color = plot::kPalette[colour % std::size(plot::kPalette)];
       l.markers = colour >= std::size(plot::kPalette) ? plot::Marker::kSquare : plot::Marker::kCircle;
@@ -111,57 +126,102 @@ void draw(const std::filesystem::path& path, const std::vector<BenchResult>& rs)
   plot::save(fig, path);
 }
 
-// The ensemble summary: paired differences (skips - reference over seeds) against the
-// issue's bars: <F_D> within 2 % or one standard error of the reference mean, whichever is
-// larger; <Z> and <rho> within 0.01.
-void summarise_ensemble(const std::filesystem::path& path, const std::string& machine, const std::vector<BenchResult>& rs) {
-  struct Observable {
-    const char* name;
-    Measured BenchResult::*field;
-  };
-  const Observable observables[] = {{"drag", &BenchResult::drag},   {"z", &BenchResult::z},
-                                    {"rho", &BenchResult::rho},     {"length_over_dg", &BenchResult::length},
-                                    {"breaks", &BenchResult::breaks}};
-  CsvWriter w(path, {"machine", "observable", "pairs", "reference_mean", "reference_stderr", "skips_mean", "skips_stderr",
-                     "difference", "difference_stderr", "bar", "within_bar"});
-  fmt::print("\nensemble of {} seeds, paired (all skips - reference, same packing):\n", rs.size() / 2);
-  fmt::print("{:<15} {:>11} {:>9} {:>11} {:>9} {:>11} {:>9} {:>9} {:>6}\n", "observable", "reference", "se", "all skips", "se",
-             "difference", "se", "bar", "within");
-  for (const Observable& o : observables) {
-    std::vector<double> ref, var;
-    for (std::size_t k = 0; k + 1 < rs.size(); k += 2) {
-      ref.push_back((rs[k].*o.field).value);
-      var.push_back((rs[k + 1].*o.field).value);
-    }
-    const PairedComparison c = compare_paired(ref, var);
-    const std::string name = o.name;
-    double bar = std::nan("");
-    if (name == "drag") bar = std::max(0.02 * std::fabs(c.reference.value), c.reference.stderr_);
-    if (name == "z" || name == "rho") bar = 0.01;
-    const bool judged = std::isfinite(bar);
-    const bool within = judged && std::fabs(c.difference.value) < bar;
-    fmt::print("{:<15} {:>11.5g} {:>9.3g} {:>11.5g} {:>9.3g} {:>+11.4g} {:>9.3g} {:>9.3g} {:>6}\n", name, c.reference.value,
-               c.reference.stderr_, c.variant.value, c.variant.stderr_, c.difference.value, c.difference.stderr_, bar,
-               judged ? (within ? "yes" : "NO") : "-");
-    w.row(machine, name, c.pairs, c.reference.value, c.reference.stderr_, c.variant.value, c.variant.stderr_,
-          c.difference.value, c.difference.stderr_, bar, judged ? (within ? "yes" : "no") : "");
+// The ensemble summary: each variant against its baseline, paired by seed, with the bars of
+// summarise_ensemble.
+void write_summary(const std::filesystem::path& path, const std::string& machine, const std::vector<EnsembleRow>& rows) {
+  CsvWriter w(path, {"machine", "rule", "variant", "baseline", "observable", "pairs", "baseline_mean", "baseline_stderr",
+                     "variant_mean", "variant_stderr", "difference", "difference_stderr", "bar", "within_bar", "resolved"});
+  fmt::print("\nensemble, paired by seed (variant - baseline, same packing):\n");
+  fmt::print("{:<8} {:<20} {:<11} {:<15} {:>5} {:>11} {:>9} {:>11} {:>9} {:>11} {:>9} {:>9} {:>6} {:>8}\n", "rule", "variant",
+             "baseline", "observable", "pairs", "baseline", "se", "variant", "se", "difference", "se", "bar", "within",
+             "resolved");
+  for (const EnsembleRow& r : rows) {
+    const PairedComparison& c = r.comparison;
+    const bool judged = std::isfinite(r.bar);
+    const auto verdict = [&](bool b) { return judged ? (b ? "yes" : "no") : ""; };
+    fmt::print("{:<8} {:<20} {:<11} {:<15} {:>5} {:>11.5g} {:>9.3g} {:>11.5g} {:>9.3g} {:>+11.4g} {:>9.3g} {:>9.3g} {:>6} {:>8}\n",
+               r.rule, r.kind, r.baseline_kind, r.observable, c.pairs, c.reference.value, c.reference.stderr_,
+               c.variant.value, c.variant.stderr_, c.difference.value, c.difference.stderr_, r.bar,
+               judged ? verdict(r.within) : "-", judged ? verdict(r.resolved) : "-");
+    w.row(machine, r.rule, r.kind, r.baseline_kind, r.observable, c.pairs, c.reference.value, c.reference.stderr_,
+          c.variant.value, c.variant.stderr_, c.difference.value, c.difference.stderr_, r.bar, verdict(r.within),
+          verdict(r.resolved));
   }
 }
 
-void run(const BenchOptions& o) {
-  BenchPlan plan = o.seeds > 0 ? bench_ensemble_plan(o.quick, o.seeds, o.first_seed) : bench_plan(o.quick);
-  // Keys set here apply to every run (a key a variant sets itself is overridden too: the
-  // later --set wins, as on the command line of simulate). Every variant's scene is checked
-  // before anything is created, so a bad --set fails at once and leaves nothing behind.
-  for (auto& v : plan.variants) {
-    v.overrides.insert(v.overrides.end(), o.sets.begin(), o.sets.end());
-    sim::load_scene_string(plan.scene_toml, "bench scene", {}, v.overrides);
+std::string read_text(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// The time step the ladder multiplies: the bench scene's run.dt, which must be a number.
+double scene_dt(const BenchPlan& plan, const std::vector<std::string>& sets) {
+  const sim::Scene scene = sim::load_scene_string(plan.scene_toml, plan.scene_origin, plan.scene_dir, sets);
+  if (!scene.run.dt)
+    throw sim::InputError(fmt::format("{}: run.dt = \"auto\": the bench reads time steps against the scene's, so it needs "
+                                      "run.dt as a number of seconds",
+                                      plan.scene_origin));
+  return *scene.run.dt;
+}
+
+void combine(const BenchOptions& o, const std::string& machine) {
+  if (o.output.empty()) throw sim::InputError("--combine: give the summary's file name with -o SUMMARY.csv");
+  if (std::filesystem::exists(o.output))
+    throw sim::InputError(fmt::format("-o {}: exists; give a new file name", o.output));
+  std::vector<BenchResult> all;
+  for (const auto& f : o.combine) {
+    auto part = read_bench_table(f);
+    all.insert(all.end(), part.begin(), part.end());
   }
+  const auto rows = summarise_ensemble(all);  // checks the pairing before anything is written
+  write_summary(o.output, machine, rows);
+  fmt::print("summary of {} runs from {} tables: {}\n", all.size(), o.combine.size(), o.output);
+}
+
+void run(const BenchOptions& o) {
   const std::string machine = o.machine.empty() ? host_name() : o.machine;
   // The name becomes part of a file name and of every CSV row.
   if (machine.empty() || machine.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789._-") !=
                              std::string::npos || machine.front() == '.')
     throw sim::InputError(fmt::format("--machine '{}': use letters, digits, '.', '_' and '-' (not starting with '.')", machine));
+  if (!o.combine.empty()) return combine(o, machine);
+
+  BenchPlan base;
+  if (o.scene.empty()) {
+    base.scene_toml = bench_scene(o.quick);
+    base.scene_origin = o.quick ? "quick bench scene" : "bench scene";
+  } else {
+    if (!std::filesystem::is_regular_file(o.scene))
+      throw sim::InputError(fmt::format("--scene {}: no such scene file", o.scene));
+    base.scene_toml = read_text(o.scene);
+    base.scene_origin = o.scene;
+    base.scene_dir = std::filesystem::absolute(o.scene).parent_path();
+  }
+  // Default rules: every rule for the single runs, the scene's own for an ensemble.
+  std::vector<std::string> rules = o.rules;
+  if (rules.empty()) {
+    if (o.seeds > 0)
+      rules = {std::string(sim::basal_rule_name(
+          sim::load_scene_string(base.scene_toml, base.scene_origin, base.scene_dir, o.sets).basal.rule))};
+    else
+      rules.assign(sim::kBasalRuleNames.begin(), sim::kBasalRuleNames.end());
+  }
+  const double dt = scene_dt(base, o.sets);
+  BenchPlan plan = o.seeds > 0 ? bench_ensemble_plan(o.compare == "dt" ? BenchComparison::kDt : BenchComparison::kSkips,
+                                                     o.seeds, o.first_seed, rules, dt)
+                               : bench_plan(o.quick || !o.scene.empty(), rules, dt);
+  plan.scene_toml = base.scene_toml;
+  plan.scene_origin = base.scene_origin;
+  plan.scene_dir = base.scene_dir;
+  // Keys set here apply to every run (a key a variant sets itself is overridden too: the
+  // later --set wins, as on the command line of simulate). Every variant's scene is checked
+  // before anything is created, so a bad --set fails at once and leaves nothing behind.
+  for (auto& v : plan.variants) {
+    v.overrides.insert(v.overrides.end(), o.sets.begin(), o.sets.end());
+    sim::load_scene_string(plan.scene_toml, plan.scene_origin, plan.scene_dir, v.overrides);
+  }
   const std::filesystem::path out =
       o.output.empty() ? std::filesystem::path("bench") / "results" /
                              (machine + (o.quick ? "-quick" : "") + (o.seeds > 0 ? "-ensemble" : "") + ".csv")
@@ -172,25 +232,22 @@ void run(const BenchOptions& o) {
                          : std::filesystem::path(o.work_dir);
   if (std::filesystem::exists(work) && !std::filesystem::is_empty(work))
     throw sim::InputError(fmt::format("--work-dir {}: exists and is not empty", work.string()));
-  fmt::print("chainscope bench{}: {} runs of the bench scene (base physics; work in {})\n", o.quick ? " --quick" : "",
-             plan.variants.size(), work.string());
+  fmt::print("chainscope bench: {} runs of the {} (work in {})\n", plan.variants.size(), plan.scene_origin, work.string());
   print_header();
   std::vector<BenchResult> done;
   const auto results = run_bench(plan, work, [&](const BenchResult& r) {
     done.push_back(r);
-    // In the ensemble each seed's rows are read against that seed's reference.
-    print_row(r, o.seeds > 0 ? done[(done.size() - 1) / 2 * 2] : done.front());
+    print_row(r, baseline_of(r, done));
   });
-  fmt::print("grains {}, steps {} (reference); errors against the reference, '/se' in its standard errors\n",
+  fmt::print("grains {}, steps {} (first run); errors against each run's baseline, '/se' in its standard errors\n",
              results.front().grains, results.front().steps);
+  write_csv(out, machine, results);
   if (o.seeds > 0) {
-    write_csv(out, machine, results, 2);
     std::filesystem::path summary = out;
     summary.replace_filename(out.stem().string() + "-summary.csv");
-    summarise_ensemble(summary, machine, results);
+    write_summary(summary, machine, summarise_ensemble(results));
     fmt::print("runs: {}\nsummary: {}\n", out.string(), summary.string());
   } else {
-    write_csv(out, machine, results, 0);
     std::filesystem::path png = out;
     png.replace_extension(".png");
     draw(png, results);
@@ -205,8 +262,18 @@ void add_bench_command(CLI::App& app) {
   auto opts = std::make_shared<BenchOptions>();
   auto* cmd = app.add_subcommand("bench", "Run time against error: the bench scene with every skip off, then each skip, "
                                            "thread counts and larger time steps");
-  cmd->add_flag("--quick", opts->quick, "A short version (about 3 minutes: smaller cell, shorter path, fewer variants)");
-  cmd->add_option("-o,--output", opts->output, "CSV of the results (default bench/results/<machine>.csv; PNG next to it)");
+  auto* quick = cmd->add_flag("--quick", opts->quick, "A short version (smaller cell, shorter path, fewer variants)");
+  cmd->add_option("--scene", opts->scene,
+                  "Bench this scene file instead of the built-in bench scene (it must give run.dt as a number; the "
+                  "variants of --quick)")
+      ->excludes(quick);
+  cmd->add_option("--rule", opts->rules,
+                  "basal.rule to run (coulomb, stop, creep); repeatable. Default: all three for single runs, the "
+                  "scene's own for --seeds")
+      ->check(CLI::IsMember({"coulomb", "stop", "creep"}));
+  cmd->add_option("-o,--output", opts->output,
+                  "CSV of the results (default bench/results/<machine>.csv; PNG or summary next to it); with --combine, "
+                  "the summary");
   cmd->add_option("--machine", opts->machine, "Machine name for the file and the rows (default: the host name)");
   cmd->add_option("--work-dir", opts->work_dir, "Folder for the runs' files (default: a new temporary folder)");
   cmd->add_flag("--keep", opts->keep, "Keep the run files and reports of every variant");
@@ -217,9 +284,19 @@ void add_bench_command(CLI::App& app) {
       ->check(CLI::Range(2, 1000));
   cmd->add_option("--first-seed", opts->first_seed,
                   "First packing of the ensemble (grains.seed K..K+N-1), to run disjoint ranges at once and combine them "
-                  "(bench/combine_ensembles.py)")
+                  "(--combine)")
       ->check(CLI::Range(1, 1000000))
       ->needs(seeds);
+  cmd->add_option("--compare", opts->compare,
+                  "What the ensemble compares: skips (every skip off against the default skips) or dt (the scene's dt "
+                  "against x2, x4 and auto, default skips)")
+      ->check(CLI::IsMember({"skips", "dt"}))
+      ->needs(seeds);
+  cmd->add_option("--combine", opts->combine,
+                  "Summarise the run tables of earlier --seeds runs (disjoint seed ranges) together into -o SUMMARY.csv; "
+                  "runs nothing")
+      ->excludes(seeds)
+      ->type_name("TABLE.csv");
   cmd->callback([opts] { run(*opts); });
 }
 

@@ -3,11 +3,12 @@
 #include <fmt/core.h>
 
 #include <cmath>
-#include <fstream>
+#include <algorithm>
 #include <map>
-#include <sstream>
+#include <tuple>
 
 #include "apps/chains_report.hpp"
+#include "apps/csv_table.hpp"
 #include "apps/report_drag.hpp"
 #include "apps/report_fabric.hpp"
 #include "graph/block_average.hpp"
@@ -56,71 +57,24 @@ std::vector<std::string> all_off_but(const std::string& key) {
   return out;
 }
 
-// Reads a CSV written by the reports into rows of named fields.
-std::vector<std::map<std::string, std::string>> read_csv(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw sim::RuntimeFailure("bench: the report " + path.string() + " is missing");
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> header;
-  {
-    std::stringstream ss(line);
-    std::string f;
-    while (std::getline(ss, f, ',')) header.push_back(f);
-  }
-  std::vector<std::map<std::string, std::string>> rows;
-  while (std::getline(in, line)) {
-    std::map<std::string, std::string> row;
-    std::stringstream ss(line);
-    std::string f;
-    for (std::size_t c = 0; c < header.size() && std::getline(ss, f, ','); ++c) row[header[c]] = f;
-    rows.push_back(std::move(row));
-  }
-  return rows;
+std::string rule_set(const std::string& rule) { return "basal.rule=" + rule; }
+
+// The larger time steps of the ladder, as kinds and overrides.
+std::vector<std::pair<std::string, std::string>> dt_ladder(double dt) {
+  return {{"all skips, dt x2", fmt::format("run.dt={:.6g}", 2.0 * dt)},
+          {"all skips, dt x4", fmt::format("run.dt={:.6g}", 4.0 * dt)},
+          {"all skips, dt auto", "run.dt=auto"}};
 }
 
-double number(const std::map<std::string, std::string>& row, const std::string& key) {
-  const auto it = row.find(key);
-  if (it == row.end() || it->second.empty()) return std::nan("");
-  return std::stod(it->second);
+// A report of a run of the bench; a missing one is the bench's own failure.
+CsvTable report_table(const std::filesystem::path& path) {
+  if (!std::filesystem::exists(path)) throw sim::RuntimeFailure("bench: the report " + path.string() + " is missing");
+  return read_csv_table(path);
 }
 
-}  // namespace
-
-BenchPlan bench_plan(bool quick) {
-  BenchPlan plan;
-  plan.scene_toml = quick ? kQuickScene : kBenchScene;
-  auto& v = plan.variants;
-  v.push_back({"reference", kAllOff, 1});
-  if (!quick) {
-    v.push_back({"reference, x0 + 1e-10 m", kAllOff, 1, 1e-10});
-    // frictionless_skip and basal_skip do nothing in the base physics (friction > 0, basal
-    // friction on); their exactness is shown by the tests (Skips.*), so they are not run.
-    for (const char* key : {"sleep", "skin_rebuild", "frame_skip"})
-      v.push_back({fmt::format("only {}", key), all_off_but(fmt::format("speed.{}", key)), 1});
-  }
-  v.push_back({"all skips", {}, 1});
-  v.push_back({"all skips", {}, 2});
-  for (const char* f : {"2", "3", "6"})
-    v.push_back({fmt::format("all skips, dt x{}", f), {fmt::format("run.dt={:.6g}", 3.2e-6 * std::stod(f))}, 1});
-  v.push_back({"all skips, dt auto", {"run.dt=auto"}, 1});
-  return plan;
+double number(const CsvRow& row, const std::string& key, const std::filesystem::path& path) {
+  return csv_number(row, key, path, 0);
 }
-
-BenchPlan bench_ensemble_plan(bool quick, int seeds, int first_seed) {
-  if (seeds < 2) throw sim::InputError(fmt::format("--seeds {}: an ensemble needs at least 2 seeds", seeds));
-  if (first_seed < 1) throw sim::InputError(fmt::format("--first-seed {}: seeds start at 1", first_seed));
-  BenchPlan plan;
-  plan.scene_toml = quick ? kQuickScene : kBenchScene;
-  for (int s = first_seed; s < first_seed + seeds; ++s) {
-    const auto seed = static_cast<std::uint64_t>(s);
-    plan.variants.push_back({fmt::format("reference, seed {}", s), kAllOff, 1, 0.0, seed});
-    plan.variants.push_back({fmt::format("all skips, seed {}", s), {}, 1, 0.0, seed});
-  }
-  return plan;
-}
-
-namespace {
 
 Measured mean_and_stderr(const std::vector<double>& v) {
   const auto n = static_cast<double>(v.size());
@@ -133,7 +87,75 @@ Measured mean_and_stderr(const std::vector<double>& v) {
   return {mean, v.size() > 1 ? std::sqrt(var / (n - 1.0) / n) : std::nan("")};
 }
 
+struct Observable {
+  const char* name;
+  Measured BenchResult::*field;
+};
+constexpr Observable kObservables[] = {{"drag", &BenchResult::drag},
+                                       {"z", &BenchResult::z},
+                                       {"rho", &BenchResult::rho},
+                                       {"length_over_dg", &BenchResult::length},
+                                       {"breaks", &BenchResult::breaks}};
+
 }  // namespace
+
+std::string BenchVariant::name() const {
+  std::string n = rule.empty() ? kind : fmt::format("{}: {}", rule, kind);
+  if (seed != 0) n += fmt::format(", seed {}", seed);
+  return n;
+}
+
+std::string bench_scene(bool quick) { return quick ? kQuickScene : kBenchScene; }
+
+BenchPlan bench_plan(bool quick, const std::vector<std::string>& rules, double dt) {
+  if (rules.empty()) throw sim::InputError("bench: no basal rule to run (--rule)");
+  BenchPlan plan;
+  auto& v = plan.variants;
+  for (std::size_t r = 0; r < rules.size(); ++r) {
+    const std::string& rule = rules[r];
+    const auto add = [&](std::string kind, std::vector<std::string> sets, int threads = 1, double perturbation = 0.0) {
+      sets.push_back(rule_set(rule));
+      v.push_back({std::move(kind), std::move(sets), threads, perturbation, 0, rule, "reference"});
+    };
+    add("reference", kAllOff);
+    if (r == 0 && !quick) {
+      add("reference, x0 + 1e-10 m", kAllOff, 1, 1e-10);
+      // frictionless_skip and basal_skip do nothing in the base physics (friction > 0, basal
+      // friction on); their exactness is shown by the tests (Skips.*), so they are not run.
+      for (const char* key : {"sleep", "skin_rebuild", "frame_skip"})
+        add(fmt::format("only {}", key), all_off_but(fmt::format("speed.{}", key)));
+    }
+    add("all skips", {});
+    if (r == 0) add("all skips, 2 threads", {}, 2);
+    for (const auto& [kind, set] : dt_ladder(dt)) add(kind, {set});
+  }
+  return plan;
+}
+
+BenchPlan bench_ensemble_plan(BenchComparison comparison, int seeds, int first_seed, const std::vector<std::string>& rules,
+                              double dt) {
+  if (seeds < 2) throw sim::InputError(fmt::format("--seeds {}: an ensemble needs at least 2 seeds", seeds));
+  if (first_seed < 1) throw sim::InputError(fmt::format("--first-seed {}: seeds start at 1", first_seed));
+  if (rules.empty()) throw sim::InputError("bench: no basal rule to run (--rule)");
+  BenchPlan plan;
+  for (int s = first_seed; s < first_seed + seeds; ++s) {
+    const auto seed = static_cast<std::uint64_t>(s);
+    for (const std::string& rule : rules) {
+      const auto add = [&](std::string kind, std::vector<std::string> sets, std::string baseline) {
+        sets.push_back(rule_set(rule));
+        plan.variants.push_back({std::move(kind), std::move(sets), 1, 0.0, seed, rule, std::move(baseline)});
+      };
+      if (comparison == BenchComparison::kSkips) {
+        add("reference", kAllOff, "reference");
+        add("all skips", {}, "reference");
+      } else {
+        add("all skips", {}, "all skips");
+        for (const auto& [kind, set] : dt_ladder(dt)) add(kind, {set}, "all skips");
+      }
+    }
+  }
+  return plan;
+}
 
 PairedComparison compare_paired(const std::vector<double>& reference, const std::vector<double>& variant) {
   if (reference.size() != variant.size() || reference.empty())
@@ -142,6 +164,91 @@ PairedComparison compare_paired(const std::vector<double>& reference, const std:
   std::vector<double> d(reference.size());
   for (std::size_t k = 0; k < d.size(); ++k) d[k] = variant[k] - reference[k];
   return {reference.size(), mean_and_stderr(reference), mean_and_stderr(variant), mean_and_stderr(d)};
+}
+
+std::vector<EnsembleRow> summarise_ensemble(const std::vector<BenchResult>& results) {
+  // (rule, kind, seed) -> result; every kind of a rule in the order it first appears.
+  std::map<std::tuple<std::string, std::string, std::uint64_t>, const BenchResult*> by_key;
+  std::vector<std::pair<std::string, std::string>> kinds;
+  for (const BenchResult& r : results) {
+    const BenchVariant& v = r.variant;
+    if (!by_key.emplace(std::make_tuple(v.rule, v.kind, v.seed), &r).second)
+      throw sim::InputError(fmt::format("ensemble: seed {} appears twice for `{}`", v.seed, v.name()));
+    const std::pair<std::string, std::string> k{v.rule, v.kind};
+    if (!v.is_baseline() && std::find(kinds.begin(), kinds.end(), k) == kinds.end()) kinds.push_back(k);
+  }
+  std::vector<EnsembleRow> out;
+  for (const auto& [rule, kind] : kinds) {
+    std::vector<const BenchResult*> variant, baseline;
+    for (const BenchResult& r : results) {
+      if (r.variant.rule != rule || r.variant.kind != kind) continue;
+      const auto base = by_key.find(std::make_tuple(rule, r.variant.baseline_kind, r.variant.seed));
+      if (base == by_key.end())
+        throw sim::InputError(fmt::format("ensemble: `{}` has no `{}` run of its seed to be compared with", r.variant.name(),
+                                          r.variant.baseline_kind));
+      variant.push_back(&r);
+      baseline.push_back(base->second);
+    }
+    for (const Observable& o : kObservables) {
+      std::vector<double> b, x;
+      for (std::size_t k = 0; k < variant.size(); ++k) {
+        b.push_back((baseline[k]->*o.field).value);
+        x.push_back((variant[k]->*o.field).value);
+      }
+      EnsembleRow row{rule, kind, variant.front()->variant.baseline_kind, o.name, compare_paired(b, x), std::nan(""), false,
+                      false};
+      const std::string name = o.name;
+      if (name == "drag") row.bar = 0.02 * std::fabs(row.comparison.reference.value);
+      if (name == "z" || name == "rho") row.bar = 0.01;
+      if (std::isfinite(row.bar)) {
+        row.within = std::fabs(row.comparison.difference.value) < row.bar;
+        row.resolved = row.comparison.difference.stderr_ < 0.5 * row.bar;
+      }
+      out.push_back(std::move(row));
+    }
+  }
+  return out;
+}
+
+std::vector<BenchResult> read_bench_table(const std::filesystem::path& path) {
+  const CsvTable t = read_csv_table(path);
+  for (const char* c : {"kind", "baseline", "rule", "seed", "threads", "drag_mean", "z_mean", "rho_mean", "length_over_dg",
+                        "breaks"})
+    if (std::find(t.columns.begin(), t.columns.end(), c) == t.columns.end())
+      throw sim::InputError(fmt::format("{}: no column `{}`: not a table of `chainscope bench --seeds`", path.string(), c));
+  std::vector<BenchResult> out;
+  for (std::size_t k = 0; k < t.rows.size(); ++k) {
+    const CsvRow& row = t.rows[k];
+    const std::size_t line = k + 2;
+    const auto num = [&](const char* column) { return csv_number(row, column, path, line); };
+    const auto text = [&](const char* column) {
+      const auto it = row.find(column);
+      return it == row.end() ? std::string() : it->second;
+    };
+    BenchResult r;
+    r.variant.kind = text("kind");
+    r.variant.baseline_kind = text("baseline");
+    r.variant.rule = text("rule");
+    r.variant.threads = static_cast<int>(num("threads"));
+    const double seed = num("seed");
+    if (!(seed >= 0) || seed != std::floor(seed))
+      throw sim::InputError(fmt::format("{}: row {}: seed `{}` is not a seed number", path.string(), line, text("seed")));
+    r.variant.seed = static_cast<std::uint64_t>(seed);
+    r.dt = num("dt");
+    r.grains = static_cast<std::size_t>(num("grains"));
+    r.steps = static_cast<std::int64_t>(num("steps"));
+    r.wall_seconds = num("wall_seconds");
+    r.ns_per_grain_step = num("ns_per_grain_step");
+    r.awake_fraction = num("awake_fraction");
+    r.rebuilds = static_cast<std::int64_t>(num("rebuilds"));
+    r.drag = {num("drag_mean"), num("drag_stderr")};
+    r.z = {num("z_mean"), num("z_stderr")};
+    r.rho = {num("rho_mean"), num("rho_stderr")};
+    r.length = {num("length_over_dg"), num("length_stderr")};
+    r.breaks = {num("breaks"), std::sqrt(num("breaks"))};
+    out.push_back(std::move(r));
+  }
+  return out;
 }
 
 std::vector<BenchResult> run_bench(const BenchPlan& plan, const std::filesystem::path& work_dir,
@@ -157,7 +264,7 @@ std::vector<BenchResult> run_bench(const BenchPlan& plan, const std::filesystem:
         work_dir / (seed == 0 ? std::string("bench_grains.csv") : fmt::format("bench_grains_seed{}.csv", seed));
     std::vector<std::string> sets;
     if (seed != 0) sets.push_back(fmt::format("grains.seed={}", seed));
-    const sim::Scene scene = sim::load_scene_string(plan.scene_toml, "bench scene", {}, sets);
+    const sim::Scene scene = sim::load_scene_string(plan.scene_toml, plan.scene_origin, plan.scene_dir, sets);
     sim::Simulation s(scene, sim::scene_to_toml(scene), 1);
     s.prepare();
     const auto& g = s.world().grains();
@@ -179,7 +286,7 @@ std::vector<BenchResult> run_bench(const BenchPlan& plan, const std::filesystem:
       sim::write_grain_file(grains, g);
     }
     auto overrides = with(v.overrides, {"grains.file=" + grains.string()});
-    const sim::Scene scene = sim::load_scene_string(plan.scene_toml, "bench scene", {}, overrides);
+    const sim::Scene scene = sim::load_scene_string(plan.scene_toml, plan.scene_origin, plan.scene_dir, overrides);
     const std::filesystem::path dir = work_dir / fmt::format("run{:02}", i);
     std::filesystem::create_directories(dir);
     sim::Simulation sim(scene, sim::scene_to_toml(scene), v.threads);
@@ -210,25 +317,28 @@ std::vector<BenchResult> run_bench(const BenchPlan& plan, const std::filesystem:
     r.ns_per_grain_step = sum.ns_per_grain_step;
     r.awake_fraction = sum.awake_fraction;
     r.rebuilds = sum.neighbour_builds;
-    const auto ds = read_csv(dir / "drag" / "drag_summary.csv");
-    if (!ds.empty()) r.drag = {number(ds[0], "mean"), number(ds[0], "stderr")};
+    const auto drag_path = dir / "drag" / "drag_summary.csv";
+    const auto ds = report_table(drag_path).rows;
+    if (!ds.empty()) r.drag = {number(ds[0], "mean", drag_path), number(ds[0], "stderr", drag_path)};
     double w0 = 0.0, w1 = 0.0;
-    for (const auto& row : read_csv(dir / "fabric" / "fabric_summary.csv")) {
+    const auto fabric_path = dir / "fabric" / "fabric_summary.csv";
+    for (const auto& row : report_table(fabric_path).rows) {
       if (row.at("network") != "all" || row.at("region") != "roi") continue;
-      r.z = {number(row, "z_mean"), number(row, "z_stderr")};
-      r.rho = {number(row, "rho_mean"), number(row, "rho_stderr")};
-      w0 = number(row, "window_start");
-      w1 = number(row, "window_end");
+      r.z = {number(row, "z_mean", fabric_path), number(row, "z_stderr", fabric_path)};
+      r.rho = {number(row, "rho_mean", fabric_path), number(row, "rho_stderr", fabric_path)};
+      w0 = number(row, "window_start", fabric_path);
+      w1 = number(row, "window_end", fabric_path);
     }
     std::vector<double> length;
-    for (const auto& row : read_csv(dir / "fabric" / "chain_length.csv")) {
-      const double t = number(row, "time");
-      if (t >= w0 && t <= w1) length.push_back(number(row, "length_over_dg"));
+    const auto length_path = dir / "fabric" / "chain_length.csv";
+    for (const auto& row : report_table(length_path).rows) {
+      const double t = number(row, "time", length_path);
+      if (t >= w0 && t <= w1) length.push_back(number(row, "length_over_dg", length_path));
     }
     const graph::BlockAverage la = graph::block_average(length);
     r.length = {la.mean, la.std_error};
     double broken = 0.0;
-    for (const auto& row : read_csv(dir / "chains" / "chains.csv"))
+    for (const auto& row : report_table(dir / "chains" / "chains.csv").rows)
       if (!row.at("broken_time").empty()) broken += 1.0;
     r.breaks = {broken, std::sqrt(broken)};
     results.push_back(r);

@@ -1,10 +1,10 @@
-// `chainscope bench` (SPEC 7, issue "run time against error"): one fixed benchmark scene
-// run as a reference with every skip off at the study's dt, then variants (each skip on,
-// all skips on, thread counts, dt x2, x3, x6 and "auto"). Every run starts from the same
-// relaxed packing, writes a real run file and feeds the in-situ analyses (fabric, drag,
-// chains); the suite reports wall time, ns per grain-step, awake fraction, rebuilds and
-// the errors of <F_D>, <Z>, <rho> (ROI, all contacts), <L>/d_g and the chain breaks
-// against the reference, also in units of the reference's standard error.
+// `chainscope bench` (docs/performance.md, section 3): run time against error. A bench scene
+// is run, for each basal rule, as a reference with every skip off at the scene's dt, then as
+// variants (each skip on, all skips on, thread counts, dt x2, x4 and "auto"). Every run
+// starts from the same relaxed packing, writes a real run file and feeds the in-situ
+// analyses (fabric, drag, chains); the suite reports wall time, ns per grain-step, awake
+// fraction, rebuilds and the errors of <F_D>, <Z>, <rho> (ROI, all contacts), <L>/d_g and
+// the chain breaks against each variant's baseline, also in its standard errors.
 #pragma once
 #include <cstdint>
 #include <filesystem>
@@ -21,7 +21,7 @@ struct Measured {
 };
 
 struct BenchVariant {
-  std::string name;
+  std::string kind;                    // "reference", "all skips", "all skips, dt x2", ...
   std::vector<std::string> overrides;  // --set KEY=VALUE on top of the bench scene
   int threads = 1;
   // Moves the first grain by this much (m) before the run: a reference run that differs
@@ -31,6 +31,12 @@ struct BenchVariant {
   // grains.seed of the packing the run starts from (0: the bench scene's own). Runs with
   // the same seed start from the same relaxed packing.
   std::uint64_t seed = 0;
+  std::string rule;           // basal.rule of the run ("coulomb", "stop", "creep")
+  // The kind of the run of the same rule and seed whose results this one's errors are read
+  // against (its own kind for a baseline).
+  std::string baseline_kind;
+  bool is_baseline() const { return kind == baseline_kind; }
+  std::string name() const;  // rule, kind and seed
 };
 
 struct BenchResult {
@@ -47,19 +53,29 @@ struct BenchResult {
 };
 
 struct BenchPlan {
-  std::string scene_toml;          // the bench scene (base physics in a small cell)
-  std::vector<BenchVariant> variants;  // the first is the reference
+  std::string scene_toml;     // the bench scene (base physics in a small cell, or a user's scene)
+  std::string scene_origin;   // where it came from, for messages
+  std::filesystem::path scene_dir;  // resolves a relative grains.file of a user's scene
+  std::vector<BenchVariant> variants;
 };
 
-// The full plan (about 12 minutes here) or the quick one (about 3 minutes).
-BenchPlan bench_plan(bool quick);
-// The ensemble plan: the reference and the default skips, each from `seeds` packings
-// (grains.seed = first_seed ... first_seed + seeds - 1), in pairs: reference and skips of
-// one seed start from the same packing. A single run of this chaotic scene cannot resolve
-// a 2 % change of <F_D> (one grain moved by 0.1 nm changes it by more); an ensemble of
-// paired runs can. Disjoint seed ranges can run at once (one core each) and be combined
-// (bench/combine_ensembles.py).
-BenchPlan bench_ensemble_plan(bool quick, int seeds, int first_seed = 1);
+// The bench scenes: the full one (100 mm cell) and the quick one (60 mm).
+std::string bench_scene(bool quick);
+
+// What an ensemble compares, per seed and rule: "skips" (every skip off against the default
+// skips, at the scene's dt) or "dt" (the default skips at the scene's dt against dt x2, x4
+// and "auto").
+enum class BenchComparison { kSkips, kDt };
+
+// The single-run plan for `rules` (the first rule also gets the perturbed reference, each
+// skip alone and two threads; `quick` leaves those out). `dt` is the scene's time step (s).
+BenchPlan bench_plan(bool quick, const std::vector<std::string>& rules, double dt);
+// The ensemble plan: `comparison` for each rule from `seeds` packings (grains.seed =
+// first_seed ... first_seed + seeds - 1), paired: the runs of one seed start from the same
+// packing. A single run of this chaotic scene cannot resolve a 2 % change of <F_D> (one
+// grain moved by 0.1 nm changes it by more); an ensemble of paired runs can.
+BenchPlan bench_ensemble_plan(BenchComparison comparison, int seeds, int first_seed,
+                              const std::vector<std::string>& rules, double dt);
 
 // Mean of paired samples and of their differences, each with its standard error (the
 // spread over the pairs / sqrt(pairs)).
@@ -68,6 +84,24 @@ struct PairedComparison {
   Measured reference, variant, difference;
 };
 PairedComparison compare_paired(const std::vector<double>& reference, const std::vector<double>& variant);
+
+// One row of an ensemble summary: a variant kind of one rule against its baseline kind,
+// paired by seed, for one observable. The bar: 2 % of the baseline's mean for <F_D>, 0.01
+// for <Z> and <rho>, none for the rest. `within`: |difference| < bar; `resolved`: the
+// difference's standard error is below half the bar.
+struct EnsembleRow {
+  std::string rule, kind, baseline_kind, observable;
+  PairedComparison comparison;
+  double bar = 0.0;  // NaN when none
+  bool within = false, resolved = false;
+};
+// Pairs every non-baseline result with its baseline of the same seed and rule. Throws
+// InputError when a seed lacks its baseline or appears twice for one kind.
+std::vector<EnsembleRow> summarise_ensemble(const std::vector<BenchResult>& results);
+
+// The results of earlier ensembles from their run tables (bench's --seeds CSV), to combine
+// disjoint seed ranges run at once. Throws InputError naming the file and the row.
+std::vector<BenchResult> read_bench_table(const std::filesystem::path& path);
 
 // Runs every variant in `work_dir` (created; run files and reports go there). `on_result`
 // is called after each run.

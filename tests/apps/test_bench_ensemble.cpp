@@ -1,13 +1,41 @@
 // The ensemble comparison of `chainscope bench --seeds`: paired samples with hand-worked
-// means, differences and standard errors, and the plan's pairing of seeds.
+// means, differences and standard errors, the plans' pairing of seeds and rules, the
+// summary's pairing by (rule, kind, seed), and its run table read back for --combine.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 
 #include "apps/bench_suite.hpp"
+#include "apps/csv_table.hpp"
 #include "sim/errors.hpp"
 
 using namespace chainscope;
+
+namespace {
+
+apps::BenchResult result(std::string rule, std::string kind, std::string baseline, std::uint64_t seed, double drag,
+                         double z = 3.0) {
+  apps::BenchResult r;
+  r.variant.rule = std::move(rule);
+  r.variant.kind = std::move(kind);
+  r.variant.baseline_kind = std::move(baseline);
+  r.variant.seed = seed;
+  r.drag = {drag, 0.01};
+  r.z = {z, 0.01};
+  return r;
+}
+
+const apps::EnsembleRow& row_of(const std::vector<apps::EnsembleRow>& rows, const std::string& rule,
+                                const std::string& kind, const std::string& observable) {
+  for (const auto& r : rows)
+    if (r.rule == rule && r.kind == kind && r.observable == observable) return r;
+  throw std::runtime_error("no row " + rule + "/" + kind + "/" + observable);
+}
+
+}  // namespace
 
 TEST(BenchEnsemble, PairedDifferencesAndStandardErrors) {
   // reference 1, 2, 3, 4: mean 2.5, sample variance 5/3, se = sqrt(5/3 / 4).
@@ -30,25 +58,141 @@ TEST(BenchEnsemble, UnequalOrEmptySamplesAreRefused) {
   EXPECT_THROW(apps::compare_paired({}, {}), sim::InputError);
 }
 
-TEST(BenchEnsemble, PlanPairsEachSeedsReferenceWithItsSkips) {
-  const apps::BenchPlan plan = apps::bench_ensemble_plan(true, 3);
+TEST(BenchEnsemble, SkipsPlanPairsEachSeedsReferenceWithItsSkips) {
+  const apps::BenchPlan plan = apps::bench_ensemble_plan(apps::BenchComparison::kSkips, 3, 1, {"coulomb"}, 3.2e-6);
   ASSERT_EQ(plan.variants.size(), 6u);
   for (std::size_t k = 0; k < 6; k += 2) {
     EXPECT_EQ(plan.variants[k].seed, k / 2 + 1);
     EXPECT_EQ(plan.variants[k + 1].seed, k / 2 + 1);
-    EXPECT_FALSE(plan.variants[k].overrides.empty());  // every skip off
-    EXPECT_TRUE(plan.variants[k + 1].overrides.empty());  // the defaults
+    EXPECT_TRUE(plan.variants[k].is_baseline());
+    EXPECT_EQ(plan.variants[k + 1].baseline_kind, "reference");
+    EXPECT_GT(plan.variants[k].overrides.size(), 1u);      // every skip off, and the rule
+    EXPECT_EQ(plan.variants[k + 1].overrides.size(), 1u);  // the rule alone: default skips
+    EXPECT_EQ(plan.variants[k + 1].overrides.front(), "basal.rule=coulomb");
   }
-  EXPECT_THROW(apps::bench_ensemble_plan(true, 1), sim::InputError);
+  EXPECT_THROW(apps::bench_ensemble_plan(apps::BenchComparison::kSkips, 1, 1, {"coulomb"}, 3.2e-6), sim::InputError);
+  EXPECT_THROW(apps::bench_ensemble_plan(apps::BenchComparison::kSkips, 2, 0, {"coulomb"}, 3.2e-6), sim::InputError);
+  EXPECT_THROW(apps::bench_ensemble_plan(apps::BenchComparison::kSkips, 2, 1, {}, 3.2e-6), sim::InputError);
 }
 
-TEST(BenchEnsemble, PlanStartsAtTheFirstSeed) {
-  const apps::BenchPlan plan = apps::bench_ensemble_plan(false, 2, 9);
-  ASSERT_EQ(plan.variants.size(), 4u);
-  EXPECT_EQ(plan.variants[0].seed, 9u);
-  EXPECT_EQ(plan.variants[1].seed, 9u);
-  EXPECT_EQ(plan.variants[2].seed, 10u);
-  EXPECT_EQ(plan.variants[3].seed, 10u);
-  EXPECT_EQ(plan.variants[3].name, "all skips, seed 10");
-  EXPECT_THROW(apps::bench_ensemble_plan(false, 2, 0), sim::InputError);
+TEST(BenchEnsemble, DtPlanLaddersEachRuleAgainstItsOwnDt) {
+  const apps::BenchPlan plan = apps::bench_ensemble_plan(apps::BenchComparison::kDt, 2, 9, {"creep", "stop"}, 4e-6);
+  ASSERT_EQ(plan.variants.size(), 2u * 2u * 4u);
+  const apps::BenchVariant& first = plan.variants[0];
+  EXPECT_EQ(first.seed, 9u);
+  EXPECT_EQ(first.rule, "creep");
+  EXPECT_TRUE(first.is_baseline());
+  EXPECT_EQ(plan.variants[1].kind, "all skips, dt x2");
+  EXPECT_EQ(plan.variants[1].baseline_kind, "all skips");
+  EXPECT_EQ(plan.variants[1].overrides, (std::vector<std::string>{"run.dt=8e-06", "basal.rule=creep"}));
+  EXPECT_EQ(plan.variants[2].overrides.front(), "run.dt=1.6e-05");
+  EXPECT_EQ(plan.variants[3].overrides.front(), "run.dt=auto");
+  EXPECT_EQ(plan.variants[4].rule, "stop");
+  EXPECT_EQ(plan.variants[15].seed, 10u);
+  EXPECT_EQ(plan.variants[15].name(), "stop: all skips, dt auto, seed 10");
+}
+
+TEST(BenchEnsemble, SinglePlanReadsEveryRunAgainstItsRulesReference) {
+  const apps::BenchPlan plan = apps::bench_plan(true, {"coulomb", "creep"}, 3.2e-6);
+  // quick: reference, all skips, 2 threads (first rule only), x2, x4, auto.
+  ASSERT_EQ(plan.variants.size(), 6u + 5u);
+  for (const auto& v : plan.variants) EXPECT_EQ(v.baseline_kind, "reference") << v.name();
+  EXPECT_EQ(plan.variants[6].rule, "creep");
+  EXPECT_TRUE(plan.variants[6].is_baseline());
+  EXPECT_EQ(apps::bench_plan(false, {"coulomb"}, 3.2e-6).variants.size(), 10u);
+}
+
+// Two rules, three seeds; the stop rule's dt x2 runs give 10 % less drag in every seed.
+TEST(BenchEnsemble, SummaryPairsEachRunWithItsRulesAndSeedsBaseline) {
+  std::vector<apps::BenchResult> rs;
+  const double base[] = {0.20, 0.25, 0.18};
+  for (std::uint64_t s = 1; s <= 3; ++s) {
+    const double b = base[s - 1];
+    rs.push_back(result("creep", "all skips", "all skips", s, b, 3.0));
+    rs.push_back(result("creep", "all skips, dt x2", "all skips", s, b + 0.001 * static_cast<double>(s), 3.0 + 0.001));
+    rs.push_back(result("stop", "all skips, dt x2", "all skips", s, 0.9 * (b + 0.1)));
+    rs.push_back(result("stop", "all skips", "all skips", s, b + 0.1));  // its baseline comes after it
+  }
+  const auto rows = apps::summarise_ensemble(rs);
+  ASSERT_EQ(rows.size(), 2u * 5u);
+  const auto& creep = row_of(rows, "creep", "all skips, dt x2", "drag");
+  EXPECT_EQ(creep.comparison.pairs, 3u);
+  EXPECT_NEAR(creep.comparison.difference.value, 0.002, 1e-12);  // (0.001 + 0.002 + 0.003) / 3
+  EXPECT_NEAR(creep.comparison.difference.stderr_, 0.001 / std::sqrt(3.0), 1e-12);
+  EXPECT_NEAR(creep.bar, 0.02 * 0.21, 1e-12);
+  EXPECT_TRUE(creep.within);
+  EXPECT_TRUE(creep.resolved);
+  const auto& stop = row_of(rows, "stop", "all skips, dt x2", "drag");
+  EXPECT_NEAR(stop.comparison.difference.value, -0.1 * 0.31, 1e-12);
+  EXPECT_FALSE(stop.within);
+  const auto& z = row_of(rows, "creep", "all skips, dt x2", "z");
+  EXPECT_NEAR(z.comparison.difference.value, 0.001, 1e-12);
+  EXPECT_EQ(z.bar, 0.01);
+  EXPECT_TRUE(z.within);
+  EXPECT_TRUE(std::isnan(row_of(rows, "creep", "all skips, dt x2", "breaks").bar));
+
+  // A seed without its baseline, or a run twice, is refused.
+  std::vector<apps::BenchResult> lacking(rs.begin(), rs.begin() + 2);
+  lacking.push_back(result("creep", "all skips, dt x2", "all skips", 7, 0.2));
+  EXPECT_THROW(apps::summarise_ensemble(lacking), sim::InputError);
+  std::vector<apps::BenchResult> twice(rs.begin(), rs.begin() + 2);
+  twice.push_back(rs[1]);
+  EXPECT_THROW(apps::summarise_ensemble(twice), sim::InputError);
+}
+
+TEST(BenchEnsemble, RunTableIsReadBackWithQuotedNames) {
+  const auto dir = std::filesystem::temp_directory_path() / ("chainscope_bench_table_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const auto path = dir / "t.csv";
+  {
+    std::ofstream f(path);
+    f << "machine,variant,kind,baseline,rule,threads,overrides,dt,grains,steps,wall_seconds,ns_per_grain_step,"
+         "awake_fraction,rebuilds,drag_mean,drag_stderr,z_mean,z_stderr,rho_mean,rho_stderr,length_over_dg,"
+         "length_stderr,breaks,seed\n"
+      << "m,\"creep: all skips, dt x2, seed 4\",\"all skips, dt x2\",all skips,creep,1,run.dt=6.4e-06 basal.rule=creep,"
+         "6.4e-06,486,100,1.5,9.5,1,12,0.21,0.01,3.01,0.02,0.2,0.01,15,0.3,9,4\n";
+  }
+  const auto rs = apps::read_bench_table(path);
+  ASSERT_EQ(rs.size(), 1u);
+  EXPECT_EQ(rs[0].variant.kind, "all skips, dt x2");
+  EXPECT_EQ(rs[0].variant.baseline_kind, "all skips");
+  EXPECT_EQ(rs[0].variant.rule, "creep");
+  EXPECT_EQ(rs[0].variant.seed, 4u);
+  EXPECT_EQ(rs[0].drag.value, 0.21);
+  EXPECT_EQ(rs[0].z.value, 3.01);
+  EXPECT_EQ(rs[0].breaks.value, 9.0);
+  EXPECT_EQ(rs[0].breaks.stderr_, 3.0);
+
+  {
+    std::ofstream f(path);
+    f << "machine,variant\nm,x\n";
+  }
+  EXPECT_THROW(apps::read_bench_table(path), sim::InputError);  // not a bench table
+  {
+    std::ofstream f(path);
+    f << "a,b\n1,\"open\n";
+  }
+  EXPECT_THROW(apps::read_csv_table(path), sim::InputError);  // unterminated quote
+  std::filesystem::remove_all(dir);
+}
+
+TEST(CsvTable, QuotedFieldsHoldCommasQuotesAndLineBreaks) {
+  const auto dir = std::filesystem::temp_directory_path() / ("chainscope_csv_table_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const auto path = dir / "t.csv";
+  {
+    std::ofstream f(path, std::ios::binary);
+    f << "a,b,c\r\n1,\"x, \"\"y\"\"\nz\",\r\n\n4,5\n";
+  }
+  const apps::CsvTable t = apps::read_csv_table(path);
+  EXPECT_EQ(t.columns, (std::vector<std::string>{"a", "b", "c"}));
+  ASSERT_EQ(t.rows.size(), 2u);
+  EXPECT_EQ(t.rows[0].at("b"), "x, \"y\"\nz");
+  EXPECT_EQ(t.rows[0].at("c"), "");
+  EXPECT_EQ(t.rows[1].at("b"), "5");
+  EXPECT_EQ(t.rows[1].count("c"), 0u);
+  EXPECT_EQ(apps::csv_number(t.rows[1], "a", path, 3), 4.0);
+  EXPECT_TRUE(std::isnan(apps::csv_number(t.rows[0], "c", path, 2)));
+  EXPECT_THROW(apps::csv_number(t.rows[0], "b", path, 2), sim::InputError);
+  std::filesystem::remove_all(dir);
 }
