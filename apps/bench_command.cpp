@@ -227,9 +227,11 @@ void run(const BenchOptions& o) {
                              (machine + (o.quick ? "-quick" : "") + (o.seeds > 0 ? "-ensemble" : "") + ".csv")
                        : std::filesystem::path(o.output);
   if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
-  const std::filesystem::path work =
+  // Absolute: the runs' grains.file names point into it, and a relative name would be taken
+  // from the scene file's folder.
+  const std::filesystem::path work = std::filesystem::absolute(
       o.work_dir.empty() ? std::filesystem::temp_directory_path() / fmt::format("chainscope-bench-{}", getpid())
-                         : std::filesystem::path(o.work_dir);
+                         : std::filesystem::path(o.work_dir));
   if (std::filesystem::exists(work) && !std::filesystem::is_empty(work))
     throw sim::InputError(fmt::format("--work-dir {}: exists and is not empty", work.string()));
   fmt::print("chainscope bench: {} runs of the {} (work in {})\n", plan.variants.size(), plan.scene_origin, work.string());
