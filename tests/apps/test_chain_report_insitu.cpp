@@ -25,6 +25,19 @@ namespace fs = std::filesystem;
 
 using test::slurp;
 
+// Every file of insitu/chains/ (at least six) has a twin in offline/chains/ with the same
+// bytes.
+void expect_same_chain_reports(const fs::path& insitu, const fs::path& offline) {
+  std::size_t files = 0;
+  for (const auto& e : fs::directory_iterator(insitu / "chains")) {
+    ++files;
+    const auto twin = offline / "chains" / e.path().filename();
+    ASSERT_TRUE(fs::exists(twin)) << twin;
+    EXPECT_TRUE(slurp(e.path()) == slurp(twin)) << e.path().filename() << " differs between in-situ and offline";
+  }
+  EXPECT_GE(files, 6u);
+}
+
 TEST(ChainsInSitu, DemoRunGivesTheSameReportInSituAndOffline) {
   const fs::path dir = fs::temp_directory_path() / ("chainscope_chains_insitu_" + std::to_string(::getpid()));
   fs::remove_all(dir);
@@ -53,14 +66,7 @@ TEST(ChainsInSitu, DemoRunGivesTheSameReportInSituAndOffline) {
   const test::CliResult r =
       test::run_chainscope("track-chains '" + (dir / "run.h5").string() + "' -o '" + (dir / "offline").string() + "'", dir);
   ASSERT_EQ(r.exit_code, 0) << r.both();
-  std::size_t files = 0;
-  for (const auto& e : fs::directory_iterator(dir / "insitu" / "chains")) {
-    ++files;
-    const auto twin = dir / "offline" / "chains" / e.path().filename();
-    ASSERT_TRUE(fs::exists(twin)) << twin;
-    EXPECT_TRUE(slurp(e.path()) == slurp(twin)) << e.path().filename() << " differs between in-situ and offline";
-  }
-  EXPECT_GE(files, 6u);
+  ASSERT_NO_FATAL_FAILURE(expect_same_chain_reports(dir / "insitu", dir / "offline"));
   if (!HasFailure()) fs::remove_all(dir);
 }
 
@@ -85,14 +91,7 @@ TEST(ChainsInSitu, SimulateAnalyzeChainsEqualsTrackChains) {
       << last.both();
   EXPECT_NE(last.both().find("chains found"), std::string::npos) << last.both();
   ASSERT_EQ(sh("track-chains " + run + " -o '" + (dir / "offline").string() + "'"), 0) << last.both();
-  std::size_t files = 0;
-  for (const auto& e : fs::directory_iterator(dir / "insitu" / "chains")) {
-    ++files;
-    const auto twin = dir / "offline" / "chains" / e.path().filename();
-    ASSERT_TRUE(fs::exists(twin)) << twin;
-    EXPECT_TRUE(slurp(e.path()) == slurp(twin)) << e.path().filename() << " differs between in-situ and offline";
-  }
-  EXPECT_GE(files, 6u);
+  ASSERT_NO_FATAL_FAILURE(expect_same_chain_reports(dir / "insitu", dir / "offline"));
   if (!HasFailure()) fs::remove_all(dir);
 }
 
