@@ -144,7 +144,7 @@ TEST_P(CreepRules, WeakLoadCreepsAtTheFullMobility) {
 }
 
 INSTANTIATE_TEST_SUITE_P(StopAndCreep, CreepRules, ::testing::Values(sim::BasalRule::kStop, sim::BasalRule::kCreep),
-                         [](const auto& info) { return std::string(sim::basal_rule_name(info.param)); });
+                         [](const auto& param_info) { return std::string(sim::basal_rule_name(param_info.param)); });
 
 // "creep" takes the time step out: the same creep speed and break-out force at dt = t_c,
 // t_c / 2, 2 t_c and 6 t_c. "stop" creeps in proportion to dt.
