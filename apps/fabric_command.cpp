@@ -9,6 +9,7 @@
 #include "apps/report_fabric.hpp"
 #include "apps/report_options.hpp"
 #include "apps/report_replay.hpp"
+#include "apps/run_file_needs.hpp"
 #include "sim/run_reader.hpp"
 
 namespace chainscope::apps {
@@ -28,6 +29,7 @@ void run_fabric(const FabricArgs& a) {
   if (!reader.complete())
     fmt::print(stderr, "chainscope: note: {} is from an unfinished run; analysing its {} completed frames\n", a.run,
                reader.frame_count());
+  require_positions(reader, "fabric");
   FabricOptions fo;
   fo.network = o.network;
   fo.regions = o.regions;

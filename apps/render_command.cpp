@@ -9,6 +9,7 @@
 #include "apps/commands.hpp"
 #include "apps/figure_network.hpp"
 #include "apps/report_options.hpp"
+#include "apps/run_file_needs.hpp"
 #include "sim/errors.hpp"
 #include "sim/run_reader.hpp"
 
@@ -38,6 +39,7 @@ void run_render(const RenderArgs& a) {
   check_not_input(out, a.run);
 
   sim::RunReader reader(a.run);
+  require_positions(reader, "render");
   const auto times = reader.frame_times();
   if (times.empty()) throw sim::InputError(fmt::format("{} has no frames to draw", a.run));
   std::size_t best = 0;

@@ -7,6 +7,7 @@
 #include "apps/plot.hpp"
 #include "apps/report_options.hpp"
 #include "graph/drag_statistics.hpp"
+#include "sim/errors.hpp"
 
 namespace chainscope::apps {
 
@@ -19,6 +20,7 @@ void DragReport::on_start(const sim::RunInfo& info) {
   info_ = info;
   roi_ = graph::Regions(graph::cell_box(info), {3, 3, options_.roi_fraction}).roi();
   intruder_ = info.bodies.intruder_index();
+  if (intruder_ >= 0) path_ = sim::IntruderPath::from(info.scene.intruder);
   folder_ = make_report_folder(out_dir_, "drag");
   csv_.open(folder_ / "drag.csv", {"time", "fx", "fy", "magnitude", "force_max"});
   samples_.clear();
@@ -29,9 +31,19 @@ void DragReport::on_start(const sim::RunInfo& info) {
 }
 
 void DragReport::on(const sim::FrameReady& e) {
-  if (!started_ || intruder_ < 0 || e.frame.index % options_.stride != 0) return;
+  // The intruder's trajectory gives the default window only.
+  if (!started_ || intruder_ < 0 || options_.window || e.frame.index % options_.stride != 0) return;
   frame_times_.push_back(e.frame.time);
-  intruder_x_.push_back(e.frame.position[2 * static_cast<std::size_t>(intruder_)]);
+  if (!e.frame.position.empty()) {
+    intruder_x_.push_back(e.frame.position[2 * static_cast<std::size_t>(intruder_)]);
+    return;
+  }
+  // Stored without positions (output.frames = false): the intruder is where its path puts
+  // it, rounded as a stored position would be.
+  if (info_.scene_toml.empty())
+    throw sim::InputError("drag: the run file holds neither positions nor its scene, so the intruder's path is "
+                          "unknown; give the averaging window with --window T0:T1");
+  intruder_x_.push_back(static_cast<float>(path_.at(e.frame.time).x));
 }
 
 void DragReport::on(const sim::DragSampled& e) {

@@ -4,8 +4,9 @@
 //                              intruder_floor_friction, samples
 // a table on stdout and DIR/drag/drag.png (F_D(t), the window shaded, the mean dashed).
 // The window is given, or the one in which the intruder's centre is in the ROI's x-range
-// (from the intruder's positions in the analysed frames); its start and end in the summary
-// are those of the first and last drag sample inside it. Same bytes in-situ and offline.
+// (from the intruder's positions in the analysed frames, or from its path when the run
+// file holds no positions); its start and end in the summary are those of the first and
+// last drag sample inside it. Same bytes in-situ and offline.
 #pragma once
 #include <filesystem>
 #include <memory>
@@ -16,6 +17,7 @@
 #include "graph/regions.hpp"
 #include "graph/time_window.hpp"
 #include "sim/event_sink.hpp"
+#include "sim/intruder_path.hpp"
 
 namespace chainscope::apps {
 
@@ -42,6 +44,7 @@ class DragReport final : public sim::EventSink {
   sim::RunInfo info_;
   graph::Box roi_;
   std::int64_t intruder_ = -1;
+  sim::IntruderPath path_;
   CsvWriter csv_;
   std::vector<sim::DragSample> samples_;
   std::vector<double> frame_times_, intruder_x_;

@@ -12,6 +12,7 @@
 #include "apps/commands.hpp"
 #include "apps/report_options.hpp"
 #include "apps/report_replay.hpp"
+#include "apps/run_file_needs.hpp"
 #include "sim/errors.hpp"
 #include "sim/run_reader.hpp"
 
@@ -55,10 +56,8 @@ void run_track_chains(const TrackChainsArgs& a) {
   if (!reader.complete())
     fmt::print(stderr, "chainscope: note: {} is from an unfinished run; analysing its {} completed frames\n", a.run,
                reader.frame_count());
-  if (!reader.stored_output().frames || !reader.stored_output().contacts)
-    throw sim::InputError(fmt::format("{}: the run was written without frame positions or contacts "
-                                      "(output.frames / output.contacts = false); chains need both",
-                                      a.run));
+  require_positions(reader, "track-chains");
+  require_contacts(reader, "track-chains");
   for (const char* f : {"chains.csv", "creep.csv", "creep_mean.csv", "breaks.csv"})
     check_not_input(std::filesystem::path(a.out_dir) / "chains" / f, a.run);
   ChainReport report(o, a.out_dir);

@@ -87,13 +87,7 @@ World::World(const Scene& scene, const std::vector<GrainInit>& grains, double dt
     intruder_.body = static_cast<std::int32_t>(n);
     intruder_.radius = 0.5 * scene.intruder.diameter;
     intruder_mass_ = im.density * kPi * intruder_.radius * intruder_.radius * scene.intruder.thickness;
-    intruder_start_x_ = scene.intruder.start.x();
-    intruder_start_y_ = scene.intruder.start.y();
-    const double dx = scene.intruder.end.x() - intruder_start_x_, dy = scene.intruder.end.y() - intruder_start_y_;
-    intruder_travel_ = std::hypot(dx, dy);
-    intruder_dir_x_ = dx / intruder_travel_;
-    intruder_dir_y_ = dy / intruder_travel_;
-    intruder_speed_ = scene.intruder.speed;
+    intruder_path_ = IntruderPath::from(scene.intruder);
   }
   update_intruder();
 }
@@ -102,20 +96,12 @@ void World::reset_clock() { step_ = 0; update_intruder(); }
 
 void World::update_intruder() {
   if (!intruder_.present) return;
-  double travelled = 0.0;
-  intruder_.vx = intruder_.vy = 0.0;
-  if (intruder_moving_) {
-    travelled = intruder_speed_ * time();
-    if (travelled < intruder_travel_) {
-      intruder_.vx = intruder_speed_ * intruder_dir_x_;
-      intruder_.vy = intruder_speed_ * intruder_dir_y_;
-    } else {
-      travelled = intruder_travel_;  // it stops at `end`
-    }
-  }
-  // From the start each time, so no round-off accumulates over 10^7 steps.
-  intruder_.x = intruder_start_x_ + travelled * intruder_dir_x_;
-  intruder_.y = intruder_start_y_ + travelled * intruder_dir_y_;
+  const IntruderPath::State p = intruder_path_.at(intruder_moving_ ? time() : 0.0);
+  const bool moving = intruder_moving_ && p.moving;
+  intruder_.vx = moving ? intruder_path_.speed * intruder_path_.dir_x : 0.0;
+  intruder_.vy = moving ? intruder_path_.speed * intruder_path_.dir_y : 0.0;
+  intruder_.x = p.x;
+  intruder_.y = p.y;
 }
 
 void World::initialize(bool record) {

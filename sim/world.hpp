@@ -16,6 +16,7 @@
 #include "sim/frame.hpp"
 #include "sim/grain_file.hpp"
 #include "sim/grain_store.hpp"
+#include "sim/intruder_path.hpp"
 #include "sim/neighbour_list.hpp"
 #include "sim/scene.hpp"
 #include "sim/work_split.hpp"
@@ -209,9 +210,7 @@ class World {
   WallBox walls_;
   IntruderState intruder_;
   double intruder_mass_ = 0.0;
-  double intruder_start_x_ = 0.0, intruder_start_y_ = 0.0;
-  double intruder_dir_x_ = 1.0, intruder_dir_y_ = 0.0;
-  double intruder_travel_ = 0.0, intruder_speed_ = 0.0;
+  IntruderPath intruder_path_;
   bool intruder_moving_ = false;
   PairLaw grain_grain_, grain_wall_, grain_intruder_;
   BasalLaw basal_;
