@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <system_error>
 
+#include "apps/output_file_check.hpp"
 #include "sim/errors.hpp"
 
 namespace chainscope::apps {
@@ -108,9 +109,8 @@ void add_analysis_flags(CLI::App& cmd, AnalysisFlags& f, unsigned which) {
 }
 
 void check_not_input(const std::filesystem::path& output, const std::filesystem::path& input) {
-  std::error_code ec;
-  if (std::filesystem::exists(output, ec) && std::filesystem::equivalent(output, input, ec))
-    throw sim::InputError(fmt::format("{} is the input run file; choose another output", output.string()));
+  const InputFile run{input, "the input run file"};
+  check_output_file("output", output, {&run, 1});
 }
 
 std::filesystem::path make_report_folder(const std::filesystem::path& dir, std::string_view sub) {

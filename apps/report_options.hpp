@@ -52,7 +52,8 @@ enum AnalysisFlagSet : unsigned {
 };
 void add_analysis_flags(CLI::App& command, AnalysisFlags& flags, unsigned which = kFlagAll);
 
-// Throws InputError if `output` is the same file as `input` (a report never overwrites its run file).
+// Throws InputError if `output` is the same file as `input` (a report never overwrites its
+// run file) or is not a regular file (apps/output_file_check.hpp).
 void check_not_input(const std::filesystem::path& output, const std::filesystem::path& input);
 // Creates DIR/sub and returns it; InputError if that is not possible.
 std::filesystem::path make_report_folder(const std::filesystem::path& dir, std::string_view sub);

@@ -7,6 +7,7 @@
 
 #include "apps/chains_report.hpp"
 #include "apps/commands.hpp"
+#include "apps/output_file_check.hpp"
 #include "apps/report_drag.hpp"
 #include "apps/report_fabric.hpp"
 #include "demo_scene.hpp"
@@ -45,16 +46,26 @@ std::vector<std::unique_ptr<sim::EventSink>> make_analyses(const SimulateOptions
   return sinks;
 }
 
+// The run file, its `.part` and the final file written beside it must not be the scene
+// file or the grain file.
+void check_run_output(const std::filesystem::path& out, const std::string& scene_file, const sim::Scene& scene) {
+  std::vector<InputFile> inputs;
+  if (!scene_file.empty()) inputs.push_back({scene_file, "the scene file"});
+  if (!scene.grains.file.empty()) inputs.push_back({sim::resolve_grain_file(scene), "the grain file (grains.file)"});
+  check_output_file("-o", out, inputs);
+  for (const char* suffix : {".part", ".part.final"})
+    check_output_file("-o", std::filesystem::path(out.string() + suffix), inputs);
+}
+
 void run_simulate(const SimulateOptions& o) {
   sim::Scene scene = o.scene_file.empty()
                          ? sim::load_scene_string(kDemoSceneToml, "built-in demo scene", {}, o.overrides)
                          : sim::load_scene_file(o.scene_file, o.overrides);
   if (o.threads >= 0) scene.run.threads = o.threads;
   const std::filesystem::path out = o.output;
-  const auto folder = out.has_parent_path() ? out.parent_path() : std::filesystem::path(".");
-  if (!std::filesystem::is_directory(folder))
-    throw sim::InputError(fmt::format("-o {}: folder {} does not exist", o.output, folder.string()));
-  if (std::filesystem::is_directory(out)) throw sim::InputError(fmt::format("-o {}: is a folder, give a file name", o.output));
+  check_run_output(out, o.scene_file, scene);
+  // Created (and locked) before any work, so a second writer or a bad name is refused at once.
+  sim::RunWriter writer(out, sim::RunWriterOptions{scene.output.frames, scene.output.contacts, scene.output.events});
 
   if (!o.analyze.empty() && !std::filesystem::is_directory(o.report_dir))
     throw sim::InputError(fmt::format("--report-dir {}: folder does not exist", o.report_dir));
@@ -78,7 +89,6 @@ void run_simulate(const SimulateOptions& o) {
   fmt::print("time step: {:.4g} s{} (smallest Rayleigh time {:.4g} s); {} steps, {} threads\n", info.dt,
              scene.run.dt ? "" : " (auto)", simulation.rayleigh_time(), simulation.total_steps(), simulation.threads());
 
-  sim::RunWriter writer(out, sim::RunWriterOptions{scene.output.frames, scene.output.contacts, scene.output.events});
   sim::EventBus bus;
   bus.subscribe(writer);
   for (auto& sink : analyses) bus.subscribe(*sink);

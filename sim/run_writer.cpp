@@ -521,6 +521,7 @@ RunWriter::RunWriter(std::filesystem::path path, RunWriterOptions options) : imp
   m.part = m.path;
   m.part += ".part";
   m.options = options;
+  if (m.path.empty()) throw InputError("cannot write a run file without a name; give one such as run.h5 with -o");
   const std::filesystem::path dir = m.path.parent_path().empty() ? std::filesystem::path(".") : m.path.parent_path();
   std::error_code ec;
   if (!std::filesystem::is_directory(dir, ec))
@@ -530,6 +531,12 @@ RunWriter::RunWriter(std::filesystem::path path, RunWriterOptions options) : imp
   if (std::filesystem::is_directory(m.path, ec))
     throw InputError(fmt::format("cannot write run file '{}': it is a folder; give a file name such as run.h5",
                                  m.path.string()));
+  // The run ends with renames onto these names: never onto a device, a pipe or a folder.
+  for (const std::filesystem::path& p : {m.path, m.part})
+    if (std::filesystem::exists(p, ec) && !std::filesystem::is_regular_file(p, ec))
+      throw InputError(fmt::format("cannot write run file '{}': '{}' exists and is not a regular file, and the run "
+                                   "would replace it; choose another output path with -o",
+                                   m.path.string(), p.string()));
   h5::QuietErrors quiet;
   h5::Handle fid = create_file(m.part, true);
   if (!fid.valid())
@@ -542,13 +549,16 @@ RunWriter::RunWriter(std::filesystem::path path, RunWriterOptions options) : imp
 RunWriter::~RunWriter() {
   if (!impl_ || !impl_->file) return;
   // Not finished (an exception or a blow-up): keep what arrived after the last frame too,
-  // then close `<path>.part` properly. Never throws; the file stays as `.part`.
+  // then close `<path>.part` properly. Never throws; the file stays as `.part`, unless the
+  // run never started: then it holds nothing and goes.
   h5::QuietErrors quiet;
   try {
     if (impl_->started) impl_->write_pending();
   } catch (...) {
   }
   impl_->file->close();
+  std::error_code ec;
+  if (!impl_->started) std::filesystem::remove(impl_->part, ec);
 }
 
 void RunWriter::on_start(const RunInfo& info) {

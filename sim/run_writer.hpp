@@ -18,7 +18,10 @@ struct RunWriterOptions {
 
 class RunWriter final : public EventSink {
  public:
-  // Throws InputError if the folder of `path` does not exist or `<path>.part` cannot be created.
+  // Creates and locks `<path>.part` (sim/part_lock.hpp). Throws InputError if the name is
+  // empty, its folder does not exist, `<path>` or `<path>.part` is not a regular file,
+  // another writer holds `<path>.part`, a run that did not finish left it, or it cannot be
+  // created. A writer destroyed before on_start() removes the `.part` it created.
   RunWriter(std::filesystem::path path, RunWriterOptions options = {});
   ~RunWriter() override;
   RunWriter(const RunWriter&) = delete;

@@ -25,11 +25,14 @@ inline std::string slurp(const std::filesystem::path& p) {
   return s.str();
 }
 
-// `args` go to a shell after the binary's name: quote paths with spaces yourself.
-inline CliResult run_chainscope(const std::string& args, const std::filesystem::path& scratch) {
+// `args` go to a shell after the binary's name: quote paths with spaces yourself. The
+// binary runs in `cwd` when it is given.
+inline CliResult run_chainscope(const std::string& args, const std::filesystem::path& scratch,
+                                const std::filesystem::path& cwd = {}) {
   const auto out = scratch / "cli_stdout.txt", err = scratch / "cli_stderr.txt";
-  const std::string cmd =
-      "'" + std::string(CHAINSCOPE_BINARY) + "' " + args + " >'" + out.string() + "' 2>'" + err.string() + "'";
+  const std::string cd = cwd.empty() ? "" : "cd '" + cwd.string() + "' && ";
+  const std::string cmd = cd + "'" + std::string(CHAINSCOPE_BINARY) + "' " + args + " >'" + out.string() + "' 2>'" +
+                          err.string() + "'";
   const int status = std::system(cmd.c_str());
   CliResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

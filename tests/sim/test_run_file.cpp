@@ -167,6 +167,28 @@ void feed(EventSink& sink, const RunData& run, std::size_t frames_to_send, bool 
   sink.on_finish();
 }
 
+// Sends what feed(sink, run, sent, false) did not: the remaining frames, events and drag
+// samples, then on_finish.
+void feed_rest(EventSink& sink, const RunData& run, std::size_t sent) {
+  std::size_t ie = 0, id = 0;
+  const auto until = [&](std::int64_t step) {
+    for (; ie < run.events.size() && run.events[ie].step <= step; ++ie) {
+      const ContactEvent& e = run.events[ie];
+      if (e.kind == ContactEventKind::kMade) sink.on(ContactMade{e}); else sink.on(ContactBroken{e});
+    }
+    for (; id < run.drag.size() && std::llround(run.drag[id].time / kDt) <= step; ++id) sink.on(DragSampled{run.drag[id]});
+  };
+  const std::int64_t done = sent > 0 ? run.frames[sent - 1].step : -1;
+  while (ie < run.events.size() && run.events[ie].step <= done) ++ie;
+  while (id < run.drag.size() && std::llround(run.drag[id].time / kDt) <= done) ++id;
+  for (std::size_t f = sent; f < run.frames.size(); ++f) {
+    until(run.frames[f].step);
+    sink.on(FrameReady{run.frames[f]});
+  }
+  until(std::numeric_limits<std::int64_t>::max());
+  sink.on_finish();
+}
+
 void write_run(const fs::path& path, const RunData& run, RunWriterOptions options = {}) {
   RunWriter writer(path, options);
   feed(writer, run, run.frames.size(), true);
@@ -667,4 +689,11 @@ TEST_F(RunFileTest, KilledWriterLeavesKFramesReadable) {
   Recorder rec;
   reader.replay(rec);
   EXPECT_EQ(rec.frame_steps.size(), kFrames);
+}
+
+// A writer that never started (the run failed before its first event) leaves nothing.
+TEST_F(RunFileTest, WriterThatNeverStartedLeavesNoPart) {
+  { RunWriter unused(dir_ / "run.h5"); }
+  EXPECT_FALSE(fs::exists(dir_ / "run.h5.part"));
+  EXPECT_FALSE(fs::exists(dir_ / "run.h5"));
 }
