@@ -19,7 +19,7 @@ base="$root/data/scenes/base_case.toml"
 # run NAME ARGS...: one simulate, one summary line.
 run() {
   local name="$1"; shift
-  rm -f "$work/run.h5"
+  rm -f "$work/run.h5" "$work/run.h5.part"  # a blow-up leaves the .part, which the next run will not overwrite
   local t0 t1
   t0=$(date +%s.%N)
   /usr/bin/time -f '%M' -o "$work/rss" "$bin" simulate "$@" -o "$work/run.h5" > "$work/out" 2> "$work/err"

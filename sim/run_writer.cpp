@@ -25,6 +25,7 @@
 
 #include "sim/errors.hpp"
 #include "sim/hdf5_handle.hpp"
+#include "sim/part_lock.hpp"
 
 namespace chainscope::sim {
 namespace {
@@ -378,6 +379,7 @@ void copy_series(hid_t src_file, RunFile& dst) {
 struct RunWriter::Impl {
   std::filesystem::path path;
   std::filesystem::path part;
+  PartLock lock;  // held from before `.part` is created until the run file has its name
   RunWriterOptions options;
   RunInfo info;  // kept for the final file
   std::unique_ptr<RunFile> file;
@@ -537,6 +539,7 @@ RunWriter::RunWriter(std::filesystem::path path, RunWriterOptions options) : imp
       throw InputError(fmt::format("cannot write run file '{}': '{}' exists and is not a regular file, and the run "
                                    "would replace it; choose another output path with -o",
                                    m.path.string(), p.string()));
+  m.lock = PartLock(m.part);
   h5::QuietErrors quiet;
   h5::Handle fid = create_file(m.part, true);
   if (!fid.valid())
@@ -544,6 +547,7 @@ RunWriter::RunWriter(std::filesystem::path path, RunWriterOptions options) : imp
                                  "that no other program has the file open",
                                  m.part.string(), h5::error_stack_text()));
   m.file = std::make_unique<RunFile>(m.part, std::move(fid));
+  m.lock.name_process();
 }
 
 RunWriter::~RunWriter() {
@@ -577,6 +581,7 @@ void RunWriter::on_start(const RunInfo& info) {
   m.started = true;
   m.file->check(H5Fstart_swmr_write(m.file->file()), "cannot enter SWMR write mode");
   m.file->flush();
+  m.lock.name_process();
 }
 
 void RunWriter::on(const FrameReady& e) {
@@ -631,6 +636,7 @@ void RunWriter::on_finish() {
     throw RuntimeFailure(fmt::format("run complete but '{}' could not be renamed to '{}' ({}); rename it by hand",
                                      done.string(), m.path.string(), ec.message()));
   if (done != m.part) std::filesystem::remove(m.part, ec);
+  m.lock.release();
   m.finished = true;
 }
 

@@ -691,6 +691,37 @@ TEST_F(RunFileTest, KilledWriterLeavesKFramesReadable) {
   EXPECT_EQ(rec.frame_steps.size(), kFrames);
 }
 
+// One writer per run file (sim/part_lock.hpp): a second writer of the same `.part` is
+// refused and the first one's file comes out whole.
+TEST_F(RunFileTest, SecondWriterOfTheSameFileIsRefused) {
+  const fs::path path = dir_ / "run.h5";
+  const RunData run = make_run(3);
+  {
+    RunWriter first(path);
+    feed(first, run, 2, false);
+    expect_input_error([&] { RunWriter second(path); }, dir_ / "run.h5.part", "another chainscope");
+    feed_rest(first, run, 2);
+  }
+  RunReader reader(path);
+  EXPECT_TRUE(reader.complete());
+  expect_run_eq(run, reader, 3);
+  EXPECT_EQ(reader.read_events().size(), run.events.size());
+  EXPECT_EQ(reader.read_drag().size(), run.drag.size());
+}
+
+// A `.part` that holds data was left by a run that did not finish: it is not overwritten.
+TEST_F(RunFileTest, PartLeftByAnUnfinishedRunIsNotOverwritten) {
+  const fs::path path = dir_ / "run.h5";
+  const fs::path part = dir_ / "run.h5.part";
+  { RunWriter killed(path); feed(killed, make_run(2), 2, false); }
+  ASSERT_TRUE(fs::exists(part));
+  const auto size = fs::file_size(part);
+  expect_input_error([&] { RunWriter again(path); }, part, "did not finish");
+  EXPECT_EQ(fs::file_size(part), size);
+  RunReader reader(part);
+  EXPECT_EQ(reader.frame_count(), 2u);
+}
+
 // A writer that never started (the run failed before its first event) leaves nothing.
 TEST_F(RunFileTest, WriterThatNeverStartedLeavesNoPart) {
   { RunWriter unused(dir_ / "run.h5"); }

@@ -1,0 +1,85 @@
+// One writer per run file (docs/run_file.md, "Crash safety"): while a run writes OUT.part,
+// a second `simulate -o OUT` exits 1 naming the file and the writer's process, and the
+// first run's file comes out whole; a `.part` left by a run that did not finish is not
+// overwritten.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include "common/cli_run.hpp"
+#include "sim/run_reader.hpp"
+#include "sim/run_writer.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using chainscope::testing::CliTest;
+using namespace chainscope::sim;
+
+class RunFileLock : public CliTest {};
+
+RunInfo one_grain_info() {
+  RunInfo info;
+  info.dt = 1e-5;
+  info.bodies.radius = {0.002};
+  info.bodies.mass = {5e-5};
+  info.bodies.kind = {static_cast<std::uint8_t>(BodyKind::kGrain)};
+  info.walls = {-0.02, 0.02, -0.02, 0.02};
+  return info;
+}
+
+Frame one_grain_frame(std::size_t index) {
+  Frame f;
+  f.index = index;
+  f.step = static_cast<std::int64_t>(10 * index);
+  f.time = 1e-4 * static_cast<double>(index);
+  f.position = {0.001f * static_cast<float>(index), 0.0f};
+  f.velocity = {0.1f, 0.0f};
+  f.angle = {0.0f};
+  f.angular_velocity = {0.0f};
+  ContactRecord c;
+  c.body_a = 0;
+  c.body_b = kWallLeft;
+  c.normal_force = 1.0f + static_cast<float>(index);
+  f.contacts = {c};
+  return f;
+}
+
+TEST_F(RunFileLock, SecondWriterIsRefusedAndNamesTheFirst) {
+  const std::string scene = two_grain_scene();
+  const fs::path out = dir_ / "run.h5";
+  {
+    RunWriter first(out);
+    first.on_start(one_grain_info());
+    first.on(FrameReady{one_grain_frame(0)});
+    const auto r = run("simulate " + scene + " -o " + out.string());
+    EXPECT_EQ(r.exit_code, 1) << r.err;
+    EXPECT_NE(r.err.find(out.string() + ".part"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("process " + std::to_string(::getpid())), std::string::npos) << r.err;
+    first.on(FrameReady{one_grain_frame(1)});
+    first.on_finish();
+  }
+  RunReader reader(out);
+  EXPECT_TRUE(reader.complete());
+  ASSERT_EQ(reader.frame_count(), 2u);
+  for (std::size_t f = 0; f < 2; ++f) {
+    const Frame got = reader.read_frame(f);
+    ASSERT_EQ(got.contacts.size(), 1u);
+    EXPECT_EQ(got.contacts[0].normal_force, one_grain_frame(f).contacts[0].normal_force);
+    EXPECT_EQ(got.position, one_grain_frame(f).position);
+  }
+}
+
+TEST_F(RunFileLock, PartOfAnUnfinishedRunIsKept) {
+  const std::string scene = two_grain_scene("[run]\nduration = 0.05\n");
+  const fs::path out = dir_ / "run.h5";
+  ASSERT_EQ(run("simulate " + scene + " -o " + out.string()).exit_code, 0);
+  fs::rename(out, dir_ / "run.h5.part");  // as a killed run leaves it
+  const auto size = fs::file_size(dir_ / "run.h5.part");
+  const auto r = run("simulate " + scene + " -o " + out.string());
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("did not finish"), std::string::npos) << r.err;
+  EXPECT_EQ(fs::file_size(dir_ / "run.h5.part"), size);
+  EXPECT_FALSE(fs::exists(out));
+}
+
+}  // namespace
