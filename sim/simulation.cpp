@@ -8,6 +8,7 @@
 #include <ctime>
 
 #include "sim/errors.hpp"
+#include "sim/step_count.hpp"
 #include "sim/time_step.hpp"
 
 namespace chainscope::sim {
@@ -71,37 +72,41 @@ Simulation::Simulation(const Scene& scene, std::string scene_toml, int threads)
 
 PrepareSummary Simulation::prepare(const ProgressFn& progress) {
   PrepareSummary out;
+  out.packed = scene_.grains.file.empty();
   std::vector<GrainInit> grains;
-  if (!scene_.grains.file.empty()) {
+  double r_min = std::numeric_limits<double>::infinity();
+  if (!out.packed) {
     std::filesystem::path p = scene_.grains.file;
     if (p.is_relative()) p = scene_.base_dir / p;
     grains = read_grain_file(p);
+    for (const auto& g : grains) r_min = std::min(r_min, g.r);
   } else {
-    // Refuse an unreachable phi before any work.
-    (void)grain_counts(scene_);
+    // Refuses an unreachable phi before any work; the smallest grain is of the smaller
+    // size unless there is none of it.
+    const GrainCounts counts = grain_counts(scene_);
+    r_min = 0.5 * scene_.grains.diameters[counts.small > 0 ? 0 : 1];
+  }
+  rayleigh_time_ = scene_rayleigh_time(scene_, r_min);
+  dt_ = resolve_time_step(scene_, r_min);
+  plan_steps(out.packed);
+  if (out.packed) {
     const auto t0 = Clock::now();
-    out.packed = true;
     grains = generate_packing(scene_, &out.packing, [&](double f) {
       if (progress) progress(ProgressInfo{"packing", f, 1.0, 0, 0.0, -1.0});
     });
     out.packing_seconds = seconds_since(t0);
   }
-  double r_min = std::numeric_limits<double>::infinity();
-  for (const auto& g : grains) r_min = std::min(r_min, g.r);
-  rayleigh_time_ = scene_rayleigh_time(scene_, r_min);
-  dt_ = resolve_time_step(scene_, r_min);
   world_ = std::make_unique<World>(scene_, grains, dt_);
   world_->set_intruder_moving(false);
   world_->initialize(true);
   if (world_->blow_up().detected) fail_blow_up();
 
-  if (out.packed && scene_.run.relax_time > 0.0) {
+  if (relax_steps_ > 0) {
     const auto t0 = Clock::now();
-    const std::int64_t relax_steps = std::max<std::int64_t>(1, std::llround(scene_.run.relax_time / dt_));
     const double rest_speed = kRestRimSpeedFraction * scene_.basal.threshold_speed;
     Pacer pacer(progress);
     std::int64_t k = 0;
-    for (; k < relax_steps; ++k) {
+    for (; k < relax_steps_; ++k) {
       // Every step is recorded: the last one is the state at time 0.
       world_->step(true);
       if (world_->blow_up().detected) fail_blow_up();
@@ -111,7 +116,7 @@ PrepareSummary Simulation::prepare(const ProgressFn& progress) {
         ++k;
         break;
       }
-      pacer.tick("relaxing", world_->time(), scene_.run.relax_time, k, relax_steps);
+      pacer.tick("relaxing", world_->time(), scene_.run.relax_time, k, relax_steps_);
     }
     out.relax_steps = k;
     out.relax_time = world_->time();
@@ -120,13 +125,6 @@ PrepareSummary Simulation::prepare(const ProgressFn& progress) {
   world_->clear_events();
   world_->reset_clock();
   world_->set_intruder_moving(true);
-
-  const double duration = scene_.run.duration
-                              ? *scene_.run.duration
-                              : (scene_.intruder.end - scene_.intruder.start).norm() / scene_.intruder.speed;
-  total_steps_ = std::max<std::int64_t>(1, std::llround(duration / dt_));
-  frame_every_ = std::max<std::int64_t>(1, std::llround(scene_.run.frame_interval / dt_));
-  drag_every_ = std::max<std::int64_t>(1, std::llround(scene_.run.drag_interval / dt_));
 
   info_.scene = scene_;
   info_.scene_toml = scene_toml_;
@@ -139,6 +137,16 @@ PrepareSummary Simulation::prepare(const ProgressFn& progress) {
   info_.chainscope_version = CHAINSCOPE_VERSION;
   info_.created = utc_now();
   return out;
+}
+
+void Simulation::plan_steps(bool packed) {
+  const double duration = scene_.run.duration
+                              ? *scene_.run.duration
+                              : (scene_.intruder.end - scene_.intruder.start).norm() / scene_.intruder.speed;
+  total_steps_ = run_steps(duration, dt_, "run.duration");
+  relax_steps_ = packed && scene_.run.relax_time > 0.0 ? run_steps(scene_.run.relax_time, dt_, "run.relax_time") : 0;
+  frame_every_ = interval_steps(scene_.run.frame_interval, dt_);
+  drag_every_ = interval_steps(scene_.run.drag_interval, dt_);
 }
 
 void Simulation::fail_blow_up() const {

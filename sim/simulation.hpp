@@ -72,6 +72,9 @@ class Simulation {
   int threads() const { return threads_; }
 
  private:
+  // The run's steps, the relaxation's (`packed` scenes) and those between records, from
+  // dt; InputError when the run or the relaxation is too long to count (sim/step_count.hpp).
+  void plan_steps(bool packed);
   [[noreturn]] void fail_blow_up() const;
 
   Scene scene_;
@@ -80,6 +83,7 @@ class Simulation {
   double dt_ = 0.0;
   double rayleigh_time_ = 0.0;
   std::int64_t total_steps_ = 0;
+  std::int64_t relax_steps_ = 0;
   std::int64_t frame_every_ = 1, drag_every_ = 1;
   std::unique_ptr<World> world_;
   RunInfo info_;

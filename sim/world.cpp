@@ -11,6 +11,7 @@
 #include "sim/errors.hpp"
 #include "sim/half_kick_drift.hpp"
 #include "sim/spin_barrier.hpp"
+#include "sim/step_count.hpp"
 
 namespace chainscope::sim {
 
@@ -58,7 +59,7 @@ World::World(const Scene& scene, const std::vector<GrainInit>& grains, double dt
   speed_ = scene.speed;
   grain_grain_.frictionless_skip = grain_wall_.frictionless_skip = grain_intruder_.frictionless_skip =
       speed_.frictionless_skip;
-  sleep_delay_steps_ = std::max<std::int64_t>(1, std::llround(speed_.sleep_delay / dt));
+  sleep_delay_steps_ = interval_steps(speed_.sleep_delay, dt);
 
   const std::size_t n = grains.size();
   grains_.resize(n);
