@@ -6,6 +6,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <optional>
 #include <string>
@@ -49,10 +50,18 @@ std::string columns_help() { return "x,y,r required; vx,vy,omega optional"; }
 
 }  // namespace
 
-std::vector<GrainInit> read_grain_file(const std::filesystem::path& path) {
+std::vector<GrainInit> read_grain_file(const std::filesystem::path& path, std::vector<int>* lines) {
   const std::string file = path.string();
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(fmt::format("grain file `{}` is a folder; give a CSV file", file));
   std::ifstream in(path);
   if (!in) throw InputError(fmt::format("grain file `{}`: cannot open it (does it exist?)", file));
+  return read_grain_stream(in, file, lines);
+}
+
+std::vector<GrainInit> read_grain_stream(std::istream& in, const std::string& file, std::vector<int>* lines) {
+  if (lines) lines->clear();
 
   // column_of[k] = index of kColumns[k] in the header, or -1 when absent.
   std::array<int, kColumns.size()> column_of;
@@ -112,6 +121,7 @@ std::vector<GrainInit> read_grain_file(const std::filesystem::path& path) {
     if (!(v[2] > 0))
       throw InputError(fmt::format("{}:{}: radius r = {} must be > 0 (m)", file, line_no, v[2]));
     grains.push_back(GrainInit{v[0], v[1], v[2], v[3], v[4], v[5]});
+    if (lines) lines->push_back(line_no);
   }
   if (in.bad()) throw InputError(fmt::format("grain file `{}`: read error", file));
   if (!have_header)

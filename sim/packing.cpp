@@ -7,6 +7,7 @@
 #include <numeric>
 #include <random>
 
+#include "sim/cell_grid.hpp"
 #include "sim/errors.hpp"
 
 namespace chainscope::sim {
@@ -35,51 +36,13 @@ double free_area(const Scene& s) {
 // Uniform in [0, 1) from 53 random bits: the same sequence on every platform.
 double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
 
-// Cell grid rebuilt by counting sort; cells at least one contact range wide.
-struct Grid {
-  double x0 = 0, y0 = 0, cell = 1;
-  int nx = 1, ny = 1;
-  std::vector<std::uint32_t> start, items;
-
-  void build(const std::vector<double>& x, const std::vector<double>& y, double xmin, double ymin,
-             double width, double height, double range) {
-    x0 = xmin;
-    y0 = ymin;
-    nx = std::max(1, static_cast<int>(width / range));
-    ny = std::max(1, static_cast<int>(height / range));
-    cell = std::max(width / nx, height / ny);
-    start.assign(static_cast<std::size_t>(nx) * ny + 1, 0);
-    items.resize(x.size());
-    std::vector<std::uint32_t> cell_of(x.size());
-    for (std::size_t k = 0; k < x.size(); ++k) {
-      cell_of[k] = index(x[k], y[k]);
-      ++start[cell_of[k] + 1];
-    }
-    for (std::size_t c = 1; c < start.size(); ++c) start[c] += start[c - 1];
-    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-    for (std::size_t k = 0; k < x.size(); ++k) items[fill[cell_of[k]]++] = static_cast<std::uint32_t>(k);
-  }
-  int cx(double x) const { return std::clamp(static_cast<int>((x - x0) / cell), 0, nx - 1); }
-  int cy(double y) const { return std::clamp(static_cast<int>((y - y0) / cell), 0, ny - 1); }
-  std::uint32_t index(double x, double y) const { return static_cast<std::uint32_t>(cy(y) * nx + cx(x)); }
-  template <class F>
-  void for_near(double x, double y, F&& f) const {
-    const int ix = cx(x), iy = cy(y);
-    for (int yy = std::max(0, iy - 1); yy <= std::min(ny - 1, iy + 1); ++yy)
-      for (int xx = std::max(0, ix - 1); xx <= std::min(nx - 1, ix + 1); ++xx) {
-        const std::size_t c = static_cast<std::size_t>(yy) * nx + xx;
-        for (std::uint32_t s = start[c]; s < start[c + 1]; ++s) f(items[s]);
-      }
-  }
-};
-
 struct Packer {
   const Scene& scene;
   double xmin, xmax, ymin, ymax;
   bool has_intruder;
   double ix, iy, ir;
   std::vector<double> x, y, r_final, r;
-  Grid grid;
+  CellGrid grid;
 
   explicit Packer(const Scene& s)
       : scene(s),
@@ -185,7 +148,7 @@ std::vector<GrainInit> generate_packing(const Scene& s, PackingReport* report,
   pk.r.resize(n);
   for (std::size_t k = 0; k < n; ++k) pk.r[k] = pk.r_final[k] * s0;
   const double r_max0 = *std::max_element(pk.r.begin(), pk.r.end());
-  Grid place;
+  CellGrid place;
   place.x0 = pk.xmin;
   place.y0 = pk.ymin;
   place.nx = std::max(1, static_cast<int>((pk.xmax - pk.xmin) / (2.0 * r_max0)));
@@ -245,7 +208,7 @@ std::vector<GrainInit> generate_packing(const Scene& s, PackingReport* report,
 
   // Spatial order (rows of cells, alternating direction) so neighbours are near in memory.
   const double r_max = *std::max_element(pk.r.begin(), pk.r.end());
-  Grid order;
+  CellGrid order;
   order.build(pk.x, pk.y, pk.xmin, pk.ymin, pk.xmax - pk.xmin, pk.ymax - pk.ymin, 2.0 * r_max);
   std::vector<std::uint32_t> idx(n);
   std::iota(idx.begin(), idx.end(), 0u);

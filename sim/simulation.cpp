@@ -8,6 +8,7 @@
 #include <ctime>
 
 #include "sim/errors.hpp"
+#include "sim/start_state.hpp"
 #include "sim/step_count.hpp"
 #include "sim/time_step.hpp"
 
@@ -78,7 +79,11 @@ PrepareSummary Simulation::prepare(const ProgressFn& progress) {
   if (!out.packed) {
     std::filesystem::path p = scene_.grains.file;
     if (p.is_relative()) p = scene_.base_dir / p;
-    grains = read_grain_file(p);
+    std::vector<int> lines;
+    grains = read_grain_file(p, &lines);
+    const auto row = [&](std::size_t k) { return fmt::format("{}:{}", p.string(), lines[k]); };
+    if (const auto problem = find_start_problem(scene_, grains, row))
+      throw InputError(fmt::format("{}; a run cannot start from these grains: {}", problem->what, problem->remedy));
     for (const auto& g : grains) r_min = std::min(r_min, g.r);
   } else {
     // Refuses an unreachable phi before any work; the smallest grain is of the smaller
@@ -95,6 +100,7 @@ PrepareSummary Simulation::prepare(const ProgressFn& progress) {
       if (progress) progress(ProgressInfo{"packing", f, 1.0, 0, 0.0, -1.0});
     });
     out.packing_seconds = seconds_since(t0);
+    check_packing(grains);
   }
   world_ = std::make_unique<World>(scene_, grains, dt_);
   world_->set_intruder_moving(false);
@@ -137,6 +143,17 @@ PrepareSummary Simulation::prepare(const ProgressFn& progress) {
   info_.chainscope_version = CHAINSCOPE_VERSION;
   info_.created = utc_now();
   return out;
+}
+
+void Simulation::check_packing(const std::vector<GrainInit>& grains) const {
+  const auto problem = find_start_problem(scene_, grains, [](std::size_t k) { return fmt::format("grain {}", k); });
+  if (!problem) return;
+  throw InputError(fmt::format(
+      "grains.packing_fraction = {} cannot be packed in the {} x {} m cell ({} grains): after compression {}. Next "
+      "to the walls and the intruder grains pack looser than in the bulk (random close packing, about {}), and a "
+      "small cell has much of its area there: lower grains.packing_fraction or enlarge the cell",
+      scene_.grains.packing_fraction, scene_.cell.width, scene_.cell.height, grains.size(), problem->what,
+      kMaxPackingFraction));
 }
 
 void Simulation::plan_steps(bool packed) {

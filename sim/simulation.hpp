@@ -75,6 +75,8 @@ class Simulation {
   // The run's steps, the relaxation's (`packed` scenes) and those between records, from
   // dt; InputError when the run or the relaxation is too long to count (sim/step_count.hpp).
   void plan_steps(bool packed);
+  // InputError naming grains.packing_fraction if the packing cannot start a run.
+  void check_packing(const std::vector<GrainInit>& grains) const;
   [[noreturn]] void fail_blow_up() const;
 
   Scene scene_;
