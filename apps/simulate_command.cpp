@@ -16,6 +16,7 @@
 #include "sim/run_writer.hpp"
 #include "sim/scene_loader.hpp"
 #include "sim/simulation.hpp"
+#include "sim/time_step.hpp"
 
 namespace chainscope::apps {
 
@@ -57,6 +58,17 @@ void check_run_output(const std::filesystem::path& out, const std::string& scene
     check_output_file("-o", std::filesystem::path(out.string() + suffix), inputs);
 }
 
+// Above kDtWarnFraction of the smallest Rayleigh time contacts are resolved poorly
+// (docs/physics.md, section 7): the run goes on, with a warning.
+void warn_long_time_step(double dt, double rayleigh_time) {
+  if (!(dt > sim::kDtWarnFraction * rayleigh_time)) return;
+  fmt::print(stderr,
+             "chainscope: warning: the time step {:.3g} s is {:.2g} of the smallest Rayleigh time t_R = {:.3g} s; above "
+             "{} t_R contacts are resolved poorly (a grain-grain rebound is off by 5 to 9 % at 0.5 t_R, docs/physics.md, "
+             "section 7): run.dt <= {:.2g} s keeps within it\n",
+             dt, dt / rayleigh_time, rayleigh_time, sim::kDtWarnFraction, sim::kDtWarnFraction * rayleigh_time);
+}
+
 void run_simulate(const SimulateOptions& o) {
   sim::Scene scene = o.scene_file.empty()
                          ? sim::load_scene_string(kDemoSceneToml, "built-in demo scene", {}, o.overrides)
@@ -88,6 +100,7 @@ void run_simulate(const SimulateOptions& o) {
                prep.relax_seconds, prep.at_rest ? "all grains at rest" : "stopped at run.relax_time");
   fmt::print("time step: {:.4g} s{} (smallest Rayleigh time {:.4g} s); {} steps, {} threads\n", info.dt,
              scene.run.dt ? "" : " (auto)", simulation.rayleigh_time(), simulation.total_steps(), simulation.threads());
+  warn_long_time_step(info.dt, simulation.rayleigh_time());
 
   sim::EventBus bus;
   bus.subscribe(writer);

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <ctime>
 
+#include "sim/blow_up_diagnosis.hpp"
 #include "sim/errors.hpp"
 #include "sim/start_state.hpp"
 #include "sim/step_count.hpp"
@@ -166,12 +167,13 @@ void Simulation::plan_steps(bool packed) {
   drag_every_ = interval_steps(scene_.run.drag_interval, dt_);
 }
 
-void Simulation::fail_blow_up() const {
-  const BlowUp& b = world_->blow_up();
-  throw RuntimeFailure(fmt::format(
-      "numerical blow-up at step {} (t = {:.6g} s): {}. Frames written so far stay readable. "
-      "Try a smaller time step, e.g. --set run.dt={:.3g} (now {:.3g} s; the smallest Rayleigh time is {:.3g} s)",
-      world_->step_index(), world_->time(), b.what, dt_ / 4.0, dt_, rayleigh_time_));
+void Simulation::fail_blow_up() {
+  const BlowUp b = world_->blow_up();
+  const std::int64_t step = world_->step_index();
+  const double t = world_->time();
+  const BlowUpDiagnosis d = diagnose_blow_up(*world_, scene_, rayleigh_time_);
+  throw RuntimeFailure(fmt::format("blow-up at step {} (t = {:.6g} s): {}; {}. {}. Frames written so far stay readable",
+                                   step, t, b.what, d.evidence, d.advice));
 }
 
 RunSummary Simulation::run(EventSink& sink, const ProgressFn& progress) {

@@ -77,7 +77,7 @@ class Simulation {
   void plan_steps(bool packed);
   // InputError naming grains.packing_fraction if the packing cannot start a run.
   void check_packing(const std::vector<GrainInit>& grains) const;
-  [[noreturn]] void fail_blow_up() const;
+  [[noreturn]] void fail_blow_up();
 
   Scene scene_;
   std::string scene_toml_;

@@ -10,6 +10,13 @@
 
 namespace chainscope::sim {
 
+// Above this fraction of the smallest Rayleigh time a step resolves contacts poorly: the
+// restitution of a head-on grain-grain collision (e = 0.3) is off by 2 % at 1 cm/s and
+// 3.4 % at 10 cm/s at 0.2 t_R, growing about linearly to 5 and 9 % at 0.5 t_R
+// (docs/physics.md, section 7). `simulate` warns above it; "auto" (run.dt_safety = 0.1)
+// stays below it.
+inline constexpr double kDtWarnFraction = 0.2;
+
 inline double rayleigh_time(double radius, const Material& m) {
   return M_PI * radius * std::sqrt(m.density / m.shear_modulus()) / (0.163 * m.poisson_ratio + 0.8766);
 }

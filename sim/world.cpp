@@ -20,12 +20,13 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 // Lowest-index offender wins, so the report does not depend on the thread count.
-void note_blow_up(BlowUp& b, std::string what, std::int64_t body, std::int64_t other) {
+void note_blow_up(BlowUp& b, std::string what, std::int64_t body, std::int64_t other, bool non_finite = false) {
   if (b.detected && b.body <= body) return;
   b.detected = true;
   b.what = std::move(what);
   b.body = body;
   b.other = other;
+  b.non_finite = non_finite;
 }
 
 // Overlap of a grain (centre x, y, radius r) with a wall, and the unit normal from the
@@ -508,7 +509,7 @@ std::int64_t World::lowest_non_finite(int threads) const {
 std::size_t World::gather_pair_output(int threads) {
   const auto gather = [&](const std::vector<ContactEvent>& e, const BlowUp& b) {
     events_.insert(events_.end(), e.begin(), e.end());
-    if (b.detected) note_blow_up(blow_up_, b.what, b.body, b.other);
+    if (b.detected) note_blow_up(blow_up_, b.what, b.body, b.other, b.non_finite);
   };
   for (int t = 0; t < threads; ++t) gather(slots_[static_cast<std::size_t>(t)].events, slots_[static_cast<std::size_t>(t)].blow);
   const std::size_t boundary_first = events_.size();
@@ -779,7 +780,7 @@ void World::after_finish(std::int64_t bad, std::int64_t woke) {
     }
   }
   if (bad != std::numeric_limits<std::int64_t>::max())
-    note_blow_up(blow_up_, fmt::format("grain {} has a non-finite position or velocity", bad), bad, 0);
+    note_blow_up(blow_up_, fmt::format("grain {} has a non-finite position or velocity", bad), bad, 0, true);
 }
 
 void World::build_active_lists() {

@@ -28,7 +28,8 @@ struct BlowUp {
   bool detected = false;
   std::string what;  // "non-finite velocity", "overlap ..."
   std::int64_t body = -1;
-  std::int64_t other = 0;
+  std::int64_t other = 0;   // an overlap's other body: a grain, the intruder (its body index) or a wall id
+  bool non_finite = false;  // a non-finite position or velocity, not an overlap
 };
 
 class World {

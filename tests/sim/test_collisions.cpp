@@ -6,6 +6,7 @@
 
 #include "common/test_scenes.hpp"
 #include "common/tolerance.hpp"
+#include "sim/time_step.hpp"
 
 using namespace chainscope;
 using chainscope::testing::isolated_scene;
@@ -40,12 +41,12 @@ double hertz_time(double m_star, double r_star, double e_star, double v) {
   return 2.868 * std::pow(m_star * m_star / (r_star * e_star * e_star * v), 0.2);
 }
 
-// Two equal small grains flying at each other, +-v/2.
-Outcome grain_grain(double v, double restitution, double dt) {
+// Two equal small grains flying at each other, +-v/2, starting `gap` apart on each side.
+Outcome grain_grain(double v, double restitution, double dt, double gap = 2e-5) {
   sim::Scene s = isolated_scene();
   s.contacts.grain_grain.restitution = restitution;
   const double r = 0.002;
-  sim::World w(s, {{-r - 2e-5, 0.0, r, 0.5 * v, 0.0}, {r + 2e-5, 0.0, r, -0.5 * v, 0.0}}, dt);
+  sim::World w(s, {{-r - gap, 0.0, r, 0.5 * v, 0.0}, {r + gap, 0.0, r, -0.5 * v, 0.0}}, dt);
   w.initialize();
   return collide(w, v, [](const sim::World& x) { return x.grains().vx[0] - x.grains().vx[1]; });
 }
@@ -73,6 +74,26 @@ TEST_P(GrainGrainCollision, UndampedContactTimeIsHertz) {
 // Two speeds, and the study's dt and twice it.
 INSTANTIATE_TEST_SUITE_P(SpeedsAndSteps, GrainGrainCollision,
                          ::testing::Combine(::testing::Values(0.01, 0.2), ::testing::Values(3.2e-6, 6.4e-6)));
+
+// The relative error of the grain-grain rebound (e = 0.3) at dt, averaged over 8 phases of
+// the first touch within a step (the gap moved by an eighth of a step's travel each time).
+double mean_rebound_error(double v, double dt) {
+  double sum = 0.0;
+  for (int k = 0; k < 8; ++k) sum += std::fabs(grain_grain(v, 0.3, dt, 2e-6 + 0.5 * v * dt * k / 8.0).rebound / 0.3 - 1.0);
+  return sum / 8.0;
+}
+
+// The warning fraction of the Rayleigh time (sim/time_step.hpp, docs/physics.md section 7)
+// separates steps that keep the rebound within 4 % from those that do not, at the speeds
+// of the study's impacts.
+TEST(TimeStepWarning, FractionOfTheRayleighTimeBoundsTheReboundError) {
+  const sim::Scene s = isolated_scene();
+  const double t_r = sim::rayleigh_time(0.002, s.material("polyurethane"));
+  for (const double v : {0.01, 0.1}) {
+    EXPECT_LT(mean_rebound_error(v, sim::kDtWarnFraction * t_r), 0.04) << "v = " << v;
+    EXPECT_GT(mean_rebound_error(v, 0.5 * t_r), 0.04) << "v = " << v;
+  }
+}
 
 class WallCollision : public ::testing::TestWithParam<double> {};
 

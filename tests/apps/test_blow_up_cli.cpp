@@ -1,0 +1,71 @@
+// A blow-up's message tells an overload from a numerical instability
+// (sim/blow_up_diagnosis.hpp) and suggests only what can help; a time step above
+// kDtWarnFraction of the Rayleigh time is warned about (docs/physics.md, section 7).
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+#include "common/cli_run.hpp"
+#include "sim/time_step.hpp"
+
+namespace {
+
+using chainscope::testing::CliTest;
+
+class BlowUp : public CliTest {
+ protected:
+  // A packed 50 mm cell (125 grains at phi = 0.76), the 16 mm intruder from x = -10 mm.
+  chainscope::testing::CliResult jam(const std::string& args) {
+    return run("simulate --set cell.width=0.05 --set cell.height=0.05 --set intruder.start=[-0.01,0] "
+               "--set intruder.end=[0.01,0] --set run.relax_time=0.3 " + args + " -o " + path("run.h5"));
+  }
+};
+
+// The run.dt of a suggestion "--set run.dt=X", or 0.
+double suggested_dt(const std::string& err) {
+  const auto at = err.find("--set run.dt=");
+  return at == std::string::npos ? 0.0 : std::atof(err.c_str() + at + 13);
+}
+
+// The intruder at 10 mm/s pushes two grains into each other until run.max_overlap.
+TEST_F(BlowUp, SlowJamIsAnOverload) {
+  const auto r = jam("--set intruder.speed=0.01 --set run.duration=1");
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find("overload"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("intruder.speed"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("run.dt="), std::string::npos) << "no dt can help: " << r.err;
+}
+
+TEST_F(BlowUp, FastIntruderIsAnOverloadAtAnyTimeStep) {
+  for (const char* dt : {"4e-5", "8e-7"}) {
+    std::filesystem::remove(dir_ / "run.h5.part");
+    const auto r = jam(std::string("--set intruder.speed=1 --set run.duration=0.02 --set run.dt=") + dt);
+    EXPECT_EQ(r.exit_code, 2) << dt << ": " << r.out << r.err;
+    EXPECT_NE(r.err.find("overload"), std::string::npos) << dt << ": " << r.err;
+    EXPECT_EQ(r.err.find("run.dt="), std::string::npos) << dt << ": " << r.err;
+  }
+}
+
+// dt = 1e-3 s is five Rayleigh times: an instability, and the dt suggested is below the
+// warning fraction of t_R (2.0e-4 s for the small grains), not a quarter of 1e-3.
+TEST_F(BlowUp, InstabilitySuggestsAStepBelowTheWarningFraction) {
+  const auto r = jam("--set run.dt=1e-3");
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find("instability"), std::string::npos) << r.err;
+  const double dt = suggested_dt(r.err);
+  EXPECT_GT(dt, 0.0) << r.err;
+  EXPECT_LE(dt, chainscope::sim::kDtWarnFraction * 1.998e-4) << r.err;
+}
+
+TEST_F(BlowUp, StepAboveTheWarningFractionIsWarnedAbout) {
+  const std::string scene = two_grain_scene("[run]\nduration = 0.05\n");
+  const auto warned = run("simulate " + scene + " --set run.dt=1e-4 -o " + path("a.h5"));
+  EXPECT_EQ(warned.exit_code, 0) << warned.err;
+  EXPECT_NE(warned.err.find("warning"), std::string::npos) << warned.err;
+  EXPECT_NE(warned.err.find("Rayleigh"), std::string::npos) << warned.err;
+  const auto quiet = run("simulate " + scene + " --set run.dt=3.2e-5 -o " + path("b.h5"));
+  EXPECT_EQ(quiet.exit_code, 0) << quiet.err;
+  EXPECT_EQ(quiet.err.find("warning"), std::string::npos) << quiet.err;
+}
+
+}  // namespace
