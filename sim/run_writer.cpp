@@ -25,6 +25,7 @@
 
 #include "sim/errors.hpp"
 #include "sim/hdf5_handle.hpp"
+#include "sim/part_lock.hpp"
 
 namespace chainscope::sim {
 namespace {
@@ -378,6 +379,7 @@ void copy_series(hid_t src_file, RunFile& dst) {
 struct RunWriter::Impl {
   std::filesystem::path path;
   std::filesystem::path part;
+  PartLock lock;  // held from before `.part` is created until the run file has its name
   RunWriterOptions options;
   RunInfo info;  // kept for the final file
   std::unique_ptr<RunFile> file;
@@ -521,6 +523,7 @@ RunWriter::RunWriter(std::filesystem::path path, RunWriterOptions options) : imp
   m.part = m.path;
   m.part += ".part";
   m.options = options;
+  if (m.path.empty()) throw InputError("cannot write a run file without a name; give one such as run.h5 with -o");
   const std::filesystem::path dir = m.path.parent_path().empty() ? std::filesystem::path(".") : m.path.parent_path();
   std::error_code ec;
   if (!std::filesystem::is_directory(dir, ec))
@@ -530,6 +533,13 @@ RunWriter::RunWriter(std::filesystem::path path, RunWriterOptions options) : imp
   if (std::filesystem::is_directory(m.path, ec))
     throw InputError(fmt::format("cannot write run file '{}': it is a folder; give a file name such as run.h5",
                                  m.path.string()));
+  // The run ends with renames onto these names: never onto a device, a pipe or a folder.
+  for (const std::filesystem::path& p : {m.path, m.part})
+    if (std::filesystem::exists(p, ec) && !std::filesystem::is_regular_file(p, ec))
+      throw InputError(fmt::format("cannot write run file '{}': '{}' exists and is not a regular file, and the run "
+                                   "would replace it; choose another output path with -o",
+                                   m.path.string(), p.string()));
+  m.lock = PartLock(m.part);
   h5::QuietErrors quiet;
   h5::Handle fid = create_file(m.part, true);
   if (!fid.valid())
@@ -537,18 +547,22 @@ RunWriter::RunWriter(std::filesystem::path path, RunWriterOptions options) : imp
                                  "that no other program has the file open",
                                  m.part.string(), h5::error_stack_text()));
   m.file = std::make_unique<RunFile>(m.part, std::move(fid));
+  m.lock.name_process();
 }
 
 RunWriter::~RunWriter() {
   if (!impl_ || !impl_->file) return;
   // Not finished (an exception or a blow-up): keep what arrived after the last frame too,
-  // then close `<path>.part` properly. Never throws; the file stays as `.part`.
+  // then close `<path>.part` properly. Never throws; the file stays as `.part`, unless the
+  // run never started: then it holds nothing and goes.
   h5::QuietErrors quiet;
   try {
     if (impl_->started) impl_->write_pending();
   } catch (...) {
   }
   impl_->file->close();
+  std::error_code ec;
+  if (!impl_->started) std::filesystem::remove(impl_->part, ec);
 }
 
 void RunWriter::on_start(const RunInfo& info) {
@@ -567,6 +581,7 @@ void RunWriter::on_start(const RunInfo& info) {
   m.started = true;
   m.file->check(H5Fstart_swmr_write(m.file->file()), "cannot enter SWMR write mode");
   m.file->flush();
+  m.lock.name_process();
 }
 
 void RunWriter::on(const FrameReady& e) {
@@ -621,6 +636,7 @@ void RunWriter::on_finish() {
     throw RuntimeFailure(fmt::format("run complete but '{}' could not be renamed to '{}' ({}); rename it by hand",
                                      done.string(), m.path.string(), ec.message()));
   if (done != m.part) std::filesystem::remove(m.part, ec);
+  m.lock.release();
   m.finished = true;
 }
 

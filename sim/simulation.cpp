@@ -7,7 +7,10 @@
 #include <cmath>
 #include <ctime>
 
+#include "sim/blow_up_diagnosis.hpp"
 #include "sim/errors.hpp"
+#include "sim/start_state.hpp"
+#include "sim/step_count.hpp"
 #include "sim/time_step.hpp"
 
 namespace chainscope::sim {
@@ -71,37 +74,46 @@ Simulation::Simulation(const Scene& scene, std::string scene_toml, int threads)
 
 PrepareSummary Simulation::prepare(const ProgressFn& progress) {
   PrepareSummary out;
+  out.packed = scene_.grains.file.empty();
   std::vector<GrainInit> grains;
-  if (!scene_.grains.file.empty()) {
+  double r_min = std::numeric_limits<double>::infinity();
+  if (!out.packed) {
     std::filesystem::path p = scene_.grains.file;
     if (p.is_relative()) p = scene_.base_dir / p;
-    grains = read_grain_file(p);
+    std::vector<int> lines;
+    grains = read_grain_file(p, &lines);
+    const auto row = [&](std::size_t k) { return fmt::format("{}:{}", p.string(), lines[k]); };
+    if (const auto problem = find_start_problem(scene_, grains, row))
+      throw InputError(fmt::format("{}; a run cannot start from these grains: {}", problem->what, problem->remedy));
+    for (const auto& g : grains) r_min = std::min(r_min, g.r);
   } else {
-    // Refuse an unreachable phi before any work.
-    (void)grain_counts(scene_);
+    // Refuses an unreachable phi before any work; the smallest grain is of the smaller
+    // size unless there is none of it.
+    const GrainCounts counts = grain_counts(scene_);
+    r_min = 0.5 * scene_.grains.diameters[counts.small > 0 ? 0 : 1];
+  }
+  rayleigh_time_ = scene_rayleigh_time(scene_, r_min);
+  dt_ = resolve_time_step(scene_, r_min);
+  plan_steps(out.packed);
+  if (out.packed) {
     const auto t0 = Clock::now();
-    out.packed = true;
     grains = generate_packing(scene_, &out.packing, [&](double f) {
       if (progress) progress(ProgressInfo{"packing", f, 1.0, 0, 0.0, -1.0});
     });
     out.packing_seconds = seconds_since(t0);
+    check_packing(grains);
   }
-  double r_min = std::numeric_limits<double>::infinity();
-  for (const auto& g : grains) r_min = std::min(r_min, g.r);
-  rayleigh_time_ = scene_rayleigh_time(scene_, r_min);
-  dt_ = resolve_time_step(scene_, r_min);
   world_ = std::make_unique<World>(scene_, grains, dt_);
   world_->set_intruder_moving(false);
   world_->initialize(true);
   if (world_->blow_up().detected) fail_blow_up();
 
-  if (out.packed && scene_.run.relax_time > 0.0) {
+  if (relax_steps_ > 0) {
     const auto t0 = Clock::now();
-    const std::int64_t relax_steps = std::max<std::int64_t>(1, std::llround(scene_.run.relax_time / dt_));
     const double rest_speed = kRestRimSpeedFraction * scene_.basal.threshold_speed;
     Pacer pacer(progress);
     std::int64_t k = 0;
-    for (; k < relax_steps; ++k) {
+    for (; k < relax_steps_; ++k) {
       // Every step is recorded: the last one is the state at time 0.
       world_->step(true);
       if (world_->blow_up().detected) fail_blow_up();
@@ -111,7 +123,7 @@ PrepareSummary Simulation::prepare(const ProgressFn& progress) {
         ++k;
         break;
       }
-      pacer.tick("relaxing", world_->time(), scene_.run.relax_time, k, relax_steps);
+      pacer.tick("relaxing", world_->time(), scene_.run.relax_time, k, relax_steps_);
     }
     out.relax_steps = k;
     out.relax_time = world_->time();
@@ -120,13 +132,6 @@ PrepareSummary Simulation::prepare(const ProgressFn& progress) {
   world_->clear_events();
   world_->reset_clock();
   world_->set_intruder_moving(true);
-
-  const double duration = scene_.run.duration
-                              ? *scene_.run.duration
-                              : (scene_.intruder.end - scene_.intruder.start).norm() / scene_.intruder.speed;
-  total_steps_ = std::max<std::int64_t>(1, std::llround(duration / dt_));
-  frame_every_ = std::max<std::int64_t>(1, std::llround(scene_.run.frame_interval / dt_));
-  drag_every_ = std::max<std::int64_t>(1, std::llround(scene_.run.drag_interval / dt_));
 
   info_.scene = scene_;
   info_.scene_toml = scene_toml_;
@@ -141,12 +146,34 @@ PrepareSummary Simulation::prepare(const ProgressFn& progress) {
   return out;
 }
 
-void Simulation::fail_blow_up() const {
-  const BlowUp& b = world_->blow_up();
-  throw RuntimeFailure(fmt::format(
-      "numerical blow-up at step {} (t = {:.6g} s): {}. Frames written so far stay readable. "
-      "Try a smaller time step, e.g. --set run.dt={:.3g} (now {:.3g} s; the smallest Rayleigh time is {:.3g} s)",
-      world_->step_index(), world_->time(), b.what, dt_ / 4.0, dt_, rayleigh_time_));
+void Simulation::check_packing(const std::vector<GrainInit>& grains) const {
+  const auto problem = find_start_problem(scene_, grains, [](std::size_t k) { return fmt::format("grain {}", k); });
+  if (!problem) return;
+  throw InputError(fmt::format(
+      "grains.packing_fraction = {} cannot be packed in the {} x {} m cell ({} grains): after compression {}. Next "
+      "to the walls and the intruder grains pack looser than in the bulk (random close packing, about {}), and a "
+      "small cell has much of its area there: lower grains.packing_fraction or enlarge the cell",
+      scene_.grains.packing_fraction, scene_.cell.width, scene_.cell.height, grains.size(), problem->what,
+      kMaxPackingFraction));
+}
+
+void Simulation::plan_steps(bool packed) {
+  const double duration = scene_.run.duration
+                              ? *scene_.run.duration
+                              : (scene_.intruder.end - scene_.intruder.start).norm() / scene_.intruder.speed;
+  total_steps_ = run_steps(duration, dt_, "run.duration");
+  relax_steps_ = packed && scene_.run.relax_time > 0.0 ? run_steps(scene_.run.relax_time, dt_, "run.relax_time") : 0;
+  frame_every_ = interval_steps(scene_.run.frame_interval, dt_);
+  drag_every_ = interval_steps(scene_.run.drag_interval, dt_);
+}
+
+void Simulation::fail_blow_up() {
+  const BlowUp b = world_->blow_up();
+  const std::int64_t step = world_->step_index();
+  const double t = world_->time();
+  const BlowUpDiagnosis d = diagnose_blow_up(*world_, scene_, rayleigh_time_);
+  throw RuntimeFailure(fmt::format("blow-up at step {} (t = {:.6g} s): {}; {}. {}. Frames written so far stay readable",
+                                   step, t, b.what, d.evidence, d.advice));
 }
 
 RunSummary Simulation::run(EventSink& sink, const ProgressFn& progress) {

@@ -73,7 +73,12 @@ class Simulation {
   int threads() const { return threads_; }
 
  private:
-  [[noreturn]] void fail_blow_up() const;
+  // The run's steps, the relaxation's (`packed` scenes) and those between records, from
+  // dt; InputError when the run or the relaxation is too long to count (sim/step_count.hpp).
+  void plan_steps(bool packed);
+  // InputError naming grains.packing_fraction if the packing cannot start a run.
+  void check_packing(const std::vector<GrainInit>& grains) const;
+  [[noreturn]] void fail_blow_up();
 
   Scene scene_;
   std::string scene_toml_;
@@ -81,6 +86,7 @@ class Simulation {
   double dt_ = 0.0;
   double rayleigh_time_ = 0.0;
   std::int64_t total_steps_ = 0;
+  std::int64_t relax_steps_ = 0;
   std::int64_t frame_every_ = 1, drag_every_ = 1;
   std::unique_ptr<World> world_;
   RunInfo info_;

@@ -11,6 +11,7 @@
 #include "sim/errors.hpp"
 #include "sim/half_kick_drift.hpp"
 #include "sim/spin_barrier.hpp"
+#include "sim/step_count.hpp"
 
 namespace chainscope::sim {
 
@@ -19,12 +20,13 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 // Lowest-index offender wins, so the report does not depend on the thread count.
-void note_blow_up(BlowUp& b, std::string what, std::int64_t body, std::int64_t other) {
+void note_blow_up(BlowUp& b, std::string what, std::int64_t body, std::int64_t other, bool non_finite = false) {
   if (b.detected && b.body <= body) return;
   b.detected = true;
   b.what = std::move(what);
   b.body = body;
   b.other = other;
+  b.non_finite = non_finite;
 }
 
 // Overlap of a grain (centre x, y, radius r) with a wall, and the unit normal from the
@@ -60,7 +62,7 @@ World::World(const Scene& scene, const std::vector<GrainInit>& grains, double dt
   speed_ = scene.speed;
   grain_grain_.frictionless_skip = grain_wall_.frictionless_skip = grain_intruder_.frictionless_skip =
       speed_.frictionless_skip;
-  sleep_delay_steps_ = std::max<std::int64_t>(1, std::llround(speed_.sleep_delay / dt));
+  sleep_delay_steps_ = interval_steps(speed_.sleep_delay, dt);
 
   const std::size_t n = grains.size();
   grains_.resize(n);
@@ -89,13 +91,7 @@ World::World(const Scene& scene, const std::vector<GrainInit>& grains, double dt
     intruder_.body = static_cast<std::int32_t>(n);
     intruder_.radius = 0.5 * scene.intruder.diameter;
     intruder_mass_ = im.density * kPi * intruder_.radius * intruder_.radius * scene.intruder.thickness;
-    intruder_start_x_ = scene.intruder.start.x();
-    intruder_start_y_ = scene.intruder.start.y();
-    const double dx = scene.intruder.end.x() - intruder_start_x_, dy = scene.intruder.end.y() - intruder_start_y_;
-    intruder_travel_ = std::hypot(dx, dy);
-    intruder_dir_x_ = dx / intruder_travel_;
-    intruder_dir_y_ = dy / intruder_travel_;
-    intruder_speed_ = scene.intruder.speed;
+    intruder_path_ = IntruderPath::from(scene.intruder);
   }
   update_intruder();
 }
@@ -104,20 +100,12 @@ void World::reset_clock() { step_ = 0; update_intruder(); }
 
 void World::update_intruder() {
   if (!intruder_.present) return;
-  double travelled = 0.0;
-  intruder_.vx = intruder_.vy = 0.0;
-  if (intruder_moving_) {
-    travelled = intruder_speed_ * time();
-    if (travelled < intruder_travel_) {
-      intruder_.vx = intruder_speed_ * intruder_dir_x_;
-      intruder_.vy = intruder_speed_ * intruder_dir_y_;
-    } else {
-      travelled = intruder_travel_;  // it stops at `end`
-    }
-  }
-  // From the start each time, so no round-off accumulates over 10^7 steps.
-  intruder_.x = intruder_start_x_ + travelled * intruder_dir_x_;
-  intruder_.y = intruder_start_y_ + travelled * intruder_dir_y_;
+  const IntruderPath::State p = intruder_path_.at(intruder_moving_ ? time() : 0.0);
+  const bool moving = intruder_moving_ && p.moving;
+  intruder_.vx = moving ? intruder_path_.speed * intruder_path_.dir_x : 0.0;
+  intruder_.vy = moving ? intruder_path_.speed * intruder_path_.dir_y : 0.0;
+  intruder_.x = p.x;
+  intruder_.y = p.y;
 }
 
 void World::initialize(bool record) {
@@ -521,7 +509,7 @@ std::int64_t World::lowest_non_finite(int threads) const {
 std::size_t World::gather_pair_output(int threads) {
   const auto gather = [&](const std::vector<ContactEvent>& e, const BlowUp& b) {
     events_.insert(events_.end(), e.begin(), e.end());
-    if (b.detected) note_blow_up(blow_up_, b.what, b.body, b.other);
+    if (b.detected) note_blow_up(blow_up_, b.what, b.body, b.other, b.non_finite);
   };
   for (int t = 0; t < threads; ++t) gather(slots_[static_cast<std::size_t>(t)].events, slots_[static_cast<std::size_t>(t)].blow);
   const std::size_t boundary_first = events_.size();
@@ -792,7 +780,7 @@ void World::after_finish(std::int64_t bad, std::int64_t woke) {
     }
   }
   if (bad != std::numeric_limits<std::int64_t>::max())
-    note_blow_up(blow_up_, fmt::format("grain {} has a non-finite position or velocity", bad), bad, 0);
+    note_blow_up(blow_up_, fmt::format("grain {} has a non-finite position or velocity", bad), bad, 0, true);
 }
 
 void World::build_active_lists() {

@@ -16,6 +16,7 @@
 #include "sim/frame.hpp"
 #include "sim/grain_file.hpp"
 #include "sim/grain_store.hpp"
+#include "sim/intruder_path.hpp"
 #include "sim/neighbour_list.hpp"
 #include "sim/scene.hpp"
 #include "sim/work_split.hpp"
@@ -28,7 +29,8 @@ struct BlowUp {
   bool detected = false;
   std::string what;  // "non-finite velocity", "overlap ..."
   std::int64_t body = -1;
-  std::int64_t other = 0;
+  std::int64_t other = 0;   // an overlap's other body: a grain, the intruder (its body index) or a wall id
+  bool non_finite = false;  // a non-finite position or velocity, not an overlap
 };
 
 class World {
@@ -215,9 +217,7 @@ class World {
   WallBox walls_;
   IntruderState intruder_;
   double intruder_mass_ = 0.0;
-  double intruder_start_x_ = 0.0, intruder_start_y_ = 0.0;
-  double intruder_dir_x_ = 1.0, intruder_dir_y_ = 0.0;
-  double intruder_travel_ = 0.0, intruder_speed_ = 0.0;
+  IntruderPath intruder_path_;
   bool intruder_moving_ = false;
   PairLaw grain_grain_, grain_wall_, grain_intruder_;
   BasalLaw basal_;
