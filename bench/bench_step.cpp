@@ -52,8 +52,8 @@ sim::World base_case_world(bool sleep) {
 }
 
 void run_steps(benchmark::State& state, bool sleep) {
-  omp_set_num_threads(static_cast<int>(state.range(0)));
   sim::World world = base_case_world(sleep);
+  world.set_threading({static_cast<int>(state.range(0))});
   if (sleep)
     for (int k = 0; k < 2000; ++k) world.step(false);  // past the sleep delay
   for (auto _ : state) {
@@ -164,7 +164,7 @@ void BM_StepThreads(benchmark::State& state) {
   sim::World world = base_case_world(false);
   const double grains = static_cast<double>(world.grains().size());
   alternate_thread_counts(state, "ns", [&](int threads) {
-    omp_set_num_threads(threads);
+    world.set_threading({threads});
     const double start = omp_get_wtime();
     if (advance) {
       world.advance(steps, false);

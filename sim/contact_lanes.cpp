@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "sim/contact_geometry.hpp"
+
 namespace chainscope::sim {
 
 namespace {
@@ -11,11 +13,10 @@ template <bool Tangential>
   const int n = l.count;
 #pragma omp simd
   for (int c = 0; c < n; ++c) {
-    const double d = std::sqrt(l.d2[c]);
-    const double inv_d = 1.0 / d;
-    const double nx = l.dx[c] * inv_d, ny = l.dy[c] * inv_d;
-    const double overlap = l.r_sum[c] - d;
-    const double ca = l.ra[c] - 0.5 * overlap, cb = l.rb[c] - 0.5 * overlap;
+    const PairGeometry geo = grain_pair_geometry(l.dx[c], l.dy[c], l.d2[c], l.r_sum[c], l.ra[c], l.rb[c]);
+    const double nx = geo.nx, ny = geo.ny;
+    const double overlap = geo.overlap;
+    const double ca = geo.lever_a, cb = geo.lever_b;
     ContactKinematics kin;
     kin.overlap = overlap;
     kin.nx = nx;

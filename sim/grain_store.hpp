@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "sim/hot_array.hpp"
+#include "sim/parallel/hot_array.hpp"
 
 namespace chainscope::sim {
 

@@ -11,7 +11,7 @@
 #include "sim/contact_law.hpp"
 #include "sim/frame.hpp"
 #include "sim/grain_store.hpp"
-#include "sim/hot_array.hpp"
+#include "sim/parallel/hot_array.hpp"
 
 namespace chainscope::sim {
 

@@ -55,10 +55,9 @@ class Pacer {
 
 }  // namespace
 
-Simulation::Simulation(const Scene& scene, std::string scene_toml, int threads)
-    : scene_(scene), scene_toml_(std::move(scene_toml)) {
+Simulation::Simulation(const Scene& scene, std::string scene_toml, int threads, std::int64_t parallel_min)
+    : scene_(scene), scene_toml_(std::move(scene_toml)), parallel_min_(parallel_min) {
   threads_ = threads > 0 ? threads : omp_get_num_procs();
-  omp_set_num_threads(threads_);
   if (!scene_.run.duration && !scene_.intruder.enabled)
     throw InputError("run.duration = \"travel\" needs an intruder (intruder.enabled = true); give run.duration in seconds");
   if (scene_.intruder.enabled) {
@@ -104,6 +103,7 @@ PrepareSummary Simulation::prepare(const ProgressFn& progress) {
     check_packing(grains);
   }
   world_ = std::make_unique<World>(scene_, grains, dt_);
+  world_->set_threading({threads_, parallel_min_});
   world_->set_intruder_moving(false);
   world_->initialize(true);
   if (world_->blow_up().detected) fail_blow_up();

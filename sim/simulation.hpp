@@ -55,8 +55,10 @@ struct PrepareSummary {
 
 class Simulation {
  public:
-  // `threads` <= 0: all cores. Throws InputError for scenes that cannot run.
-  Simulation(const Scene& scene, std::string scene_toml, int threads);
+  // `threads` <= 0: all cores; `parallel_min`: see Threading (tests lower it to run the
+  // parallel paths on small scenes). Throws InputError for scenes that cannot run.
+  Simulation(const Scene& scene, std::string scene_toml, int threads,
+             std::int64_t parallel_min = Threading{}.parallel_min);
 
   // Grains from grains.file, or a packing relaxed with basal friction for at most
   // run.relax_time (it stops once every grain is at rest).
@@ -83,6 +85,7 @@ class Simulation {
   Scene scene_;
   std::string scene_toml_;
   int threads_;
+  std::int64_t parallel_min_;
   double dt_ = 0.0;
   double rayleigh_time_ = 0.0;
   std::int64_t total_steps_ = 0;

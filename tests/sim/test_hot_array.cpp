@@ -1,7 +1,7 @@
 // HotArray: the data of every array the step streams through start on a cache line and
 // own a gap of at least a page (4096 bytes, as far as the measured prefetches ran) after
 // their end; memory_bytes counts the gaps.
-#include "sim/hot_array.hpp"
+#include "sim/parallel/hot_array.hpp"
 
 #include <gtest/gtest.h>
 #include <malloc.h>

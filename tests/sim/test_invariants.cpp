@@ -1,25 +1,25 @@
 // Invariants of the integrator and the contact law: energy without damping or friction,
 // momentum without walls, and the same numbers for any thread count.
 #include <gtest/gtest.h>
-#include <omp.h>
 
 #include <cmath>
 #include <limits>
 #include <random>
 #include <tuple>
 
-#include "common/parallel_from.hpp"
 #include "common/same_run.hpp"
 #include "common/test_scenes.hpp"
 #include "common/tolerance.hpp"
 
 using namespace chainscope;
 using chainscope::testing::isolated_scene;
-using chainscope::testing::ParallelFrom;
 using chainscope::testing::expect_same_events;
 using chainscope::testing::expect_same_frames;
 
 namespace {
+
+// Every loop of these small worlds runs in parallel from 64 items on (Threading::parallel_min).
+constexpr std::int64_t kParallelFrom = 64;
 
 // Random non-overlapping grains with random velocities inside a square of half-side `half`
 // (random sequential addition: keep the area fraction well below 0.5).
@@ -122,12 +122,11 @@ TEST(Invariants, MomentumIsConservedWithoutWalls) {
 // Same scene, 1 and 2 threads: every number of every frame identical to the last bit.
 // 3000 grains, every loop in parallel (the threshold lowered for the test).
 TEST(Invariants, ThreadCountDoesNotChangeResults) {
-  const ParallelFrom parallel(64);
   const sim::Scene s = intruder_in_gas();
   const auto gas = random_gas(3000, 0.2, 0.05, 3);
   auto run = [&](int threads) {
-    omp_set_num_threads(threads);
     sim::World w(s, gas, 3.2e-6);
+    w.set_threading({threads, kParallelFrom});
     w.set_intruder_moving(true);
     w.initialize();
     std::vector<sim::Frame> frames;
@@ -154,10 +153,9 @@ TEST(Invariants, ThreadCountDoesNotChangeResults) {
 TEST(Invariants, ThreadCountDoesNotChangeResultsWhileGrainsSleepAndWake) {
   const sim::Scene s = intruder_in_gas(0.3, 0.1, 0.2);
   const auto gas = random_gas(1500, 0.15, 0.01, 5);  // area fraction 0.27
-  const ParallelFrom parallel(64);  // the index lists are short: run them in parallel anyway
   auto run = [&](int threads) {
-    omp_set_num_threads(threads);
     sim::World w(s, gas, 3.2e-6);
+    w.set_threading({threads, kParallelFrom});
     w.set_intruder_moving(true);
     w.initialize();
     std::vector<sim::Frame> frames;
@@ -185,7 +183,6 @@ TEST(Invariants, ThreadCountDoesNotChangeResultsWhileGrainsSleepAndWake) {
 // all the steps of an all-awake world) gives the steps of step() called one by one, to the
 // last bit, with each step's drag and events in its record.
 TEST(Invariants, AdvanceGivesTheStepsOfStepOneByOne) {
-  const ParallelFrom parallel(64);
   const sim::Scene s = intruder_in_gas();
   const auto gas = random_gas(3000, 0.2, 0.05, 3);
   struct Run {
@@ -194,8 +191,8 @@ TEST(Invariants, AdvanceGivesTheStepsOfStepOneByOne) {
     std::vector<sim::World::StepRecord> records;
   };
   const auto stepped = [&](int threads, bool advance) {
-    omp_set_num_threads(threads);
     sim::World w(s, gas, 3.2e-6);
+    w.set_threading({threads, kParallelFrom});
     w.set_intruder_moving(true);
     w.initialize();
     Run r;
@@ -243,14 +240,13 @@ TEST(Invariants, AdvanceGivesTheStepsOfStepOneByOne) {
 // same message on 1 and 2 threads: an overlap beyond run.max_overlap (grains far too fast
 // for the time step), and a grain whose spin is not finite.
 TEST(Invariants, BlowUpEndsAdvanceAtTheSameStepOnAnyThreadCount) {
-  const ParallelFrom parallel(64);
   const sim::Scene s = isolated_scene(0.4);
   auto fast = random_gas(3000, 0.2, 20.0, 4);  // up to 20 m/s: 0.2 mm and more per step
   const auto calm = random_gas(3000, 0.2, 0.05, 5);
   // `spin`: after 10 clean steps, grain 1234 spins infinitely fast.
   const auto stop = [&](const std::vector<sim::GrainInit>& gas, double dt, int threads, bool spin = false) {
-    omp_set_num_threads(threads);
     sim::World w(s, gas, dt);
+    w.set_threading({threads, kParallelFrom});
     w.initialize();
     if (spin) {
       EXPECT_EQ(w.advance(10, false), 10);

@@ -7,7 +7,6 @@
 #include <cmath>
 #include <random>
 
-#include "common/parallel_from.hpp"
 #include "common/same_run.hpp"
 #include "common/test_scenes.hpp"
 #include "sim/packing.hpp"
@@ -156,7 +155,6 @@ struct Collected final : sim::EventSink {
 // drag samples every 219. `threads` 2 with every loop in parallel: the all-awake steps run
 // in World::advance's one-region blocks.
 Collected simulate(bool sleep, bool frame_skip, int threads) {
-  const testing::ParallelFrom parallel(64);
   Scene s;
   s.cell.width = s.cell.height = 0.1;
   s.intruder.start = {-0.04, 0.0};
@@ -168,7 +166,7 @@ Collected simulate(bool sleep, bool frame_skip, int threads) {
   s.run.drag_interval = 0.0007;
   s.speed.sleep = sleep;
   s.speed.frame_skip = frame_skip;
-  sim::Simulation simulation(s, "", threads);
+  sim::Simulation simulation(s, "", threads, 64);  // every loop in parallel from 64 items on
   simulation.prepare();
   Collected c;
   simulation.run(c);

@@ -1,6 +1,6 @@
 // SpinBarrier: no thread passes a barrier before every thread has reached it, and what a
 // thread wrote before it is seen by all after it; with more threads than cores too.
-#include "sim/spin_barrier.hpp"
+#include "sim/parallel/spin_barrier.hpp"
 
 #include <gtest/gtest.h>
 #include <omp.h>

@@ -1,7 +1,7 @@
 // WorkSplit: per-thread ranges that follow the threads' measured speed.
 #include <gtest/gtest.h>
 
-#include "sim/work_split.hpp"
+#include "sim/parallel/work_split.hpp"
 
 using chainscope::sim::WorkSplit;
 

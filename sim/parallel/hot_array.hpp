@@ -14,7 +14,7 @@
 //   instead).
 //
 // Arrays of fewer than kGapFrom items get no gap: the world runs loops that short on one
-// thread (World::parallel_min, 4,096 by default), and a small scene's state would double.
+// thread (Threading::parallel_min, 4,096 by default), and a small scene's state would double.
 #pragma once
 #include <cstddef>
 #include <new>

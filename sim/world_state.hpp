@@ -1,0 +1,152 @@
+// Everything a step reads and writes, in one place: the grains, the boundaries, the laws,
+// the neighbour list, the active sets, and what the threads report. World owns one and
+// offers the public API; the stages of the step (sim/stage_*.hpp) and the runner that
+// executes them (sim/step_runner.hpp) work on it (docs/physics.md, "The step, in order").
+#pragma once
+#include <omp.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "sim/active_sets.hpp"
+#include "sim/basal_friction.hpp"
+#include "sim/contact_lanes.hpp"
+#include "sim/contact_law.hpp"
+#include "sim/frame.hpp"
+#include "sim/grain_store.hpp"
+#include "sim/intruder_path.hpp"
+#include "sim/neighbour_list.hpp"
+#include "sim/parallel/work_split.hpp"
+#include "sim/scene.hpp"
+
+namespace chainscope::sim {
+
+// Why a step could not be trusted (docs/cli.md, section 2): the first offending body,
+// lowest index first.
+struct BlowUp {
+  bool detected = false;
+  std::string what;  // "non-finite velocity", "overlap ..."
+  std::int64_t body = -1;
+  std::int64_t other = 0;   // an overlap's other body: a grain, the intruder (its body index) or a wall id
+  bool non_finite = false;  // a non-finite position or velocity, not an overlap
+};
+
+// Keeps the lowest-index offender, so the report does not depend on the thread count.
+inline void note_blow_up(BlowUp& b, std::string what, std::int64_t body, std::int64_t other, bool non_finite = false) {
+  if (b.detected && b.body <= body) return;
+  b.detected = true;
+  b.what = std::move(what);
+  b.body = body;
+  b.other = other;
+  b.non_finite = non_finite;
+}
+
+// How many threads a world's step may use. A loop of fewer than `parallel_min` items, and a
+// block of steps with fewer awake grains, runs on one thread: a parallel region with its
+// barriers costs more than a few thousand items of work (at 256 or 1,024, two threads are
+// slower than one on the sleeping base case; docs/performance.md, section 6). Results are
+// the same for any setting; tests lower `parallel_min` to run the parallel paths on small
+// scenes.
+struct Threading {
+  int threads = 1;
+  std::int64_t parallel_min = 4096;
+  // Threads for n items. Every parallel loop gives each of its threads a range, so the team
+  // must have exactly that many: with OpenMP's dynamic adjustment on (OMP_DYNAMIC=true) it
+  // could get fewer, so the loops run on one thread.
+  int for_items(std::int64_t n) const {
+    return n >= parallel_min && threads > 1 && !omp_get_dynamic() ? std::min(threads, omp_get_thread_limit()) : 1;
+  }
+};
+
+// What each thread of a parallel loop reports, on cache lines of its own: a line that two
+// cores write in turn crosses between them each time (0.07-0.27 us on the benchmark
+// machine).
+struct alignas(64) ThreadSlot {
+  std::vector<ContactEvent> events;  // the pair loop's events, in pair order
+  BlowUp blow;
+  std::vector<ContactEvent> boundary_events;  // the boundary loop's, in pair order
+  BlowUp boundary_blow;
+  double max_disp2 = 0.0;  // largest grain displacement^2 of the thread's kick range
+  std::int64_t bad = 0;    // lowest non-finite grain of the thread's finish range
+  std::int64_t woke = 0;   // sleepers woken in the thread's finish range
+  // Empties the pair outputs, writing only what is not empty already: then in a step
+  // without events the lines that the other threads read stay in every cache.
+  void clear_pair_output() {
+    if (!events.empty()) events.clear();
+    if (blow.detected) blow.detected = false;
+    if (!boundary_events.empty()) boundary_events.clear();
+    if (boundary_blow.detected) boundary_blow.detected = false;
+  }
+};
+
+// What a step left: its time, the drag on the intruder, and where its events end.
+struct StepRecord {
+  double time;
+  double drag_x, drag_y;
+  std::size_t events_end;
+};
+
+struct WorldState {
+  double dt = 0.0;
+  std::int64_t step = 0;
+  GrainStore grains;
+  WallBox walls;
+  IntruderState intruder;
+  double intruder_mass = 0.0;
+  IntruderPath intruder_path;
+  bool intruder_moving = false;
+  PairLaw grain_grain, grain_wall, grain_intruder;
+  BasalLaw basal;
+  double max_overlap = 0.2;
+  Scene::Speed speed;
+  Threading threading;
+  std::int64_t sleep_delay_steps = 1;
+  // Sleep decisions are taken every this many steps (on a recorded step, so the forces
+  // frozen with a sleeping pair are the ones its records show).
+  std::int64_t sleep_check_every = 128;
+  NeighbourList neighbours;
+  // Contacts per grain (grain pairs and boundaries), counted afresh at every neighbour build
+  // and kept up where contacts are made and broken: a grain without any has zero contact
+  // force, and its gather is skipped (exact: every force slot of a pair that does not touch
+  // is zero).
+  std::vector<std::uint32_t> contacts;
+  ActiveSets sets;
+  std::int64_t awake_grain_steps = 0;
+  std::int64_t wakes = 0;
+  // False in the first force evaluation: forces from the shear history as it is, not advanced.
+  bool update_history = true;
+  double drag_x = 0.0, drag_y = 0.0;
+  std::vector<ContactEvent> events;
+  std::vector<StepRecord> step_records;
+  std::vector<ThreadSlot> slots;
+  std::vector<ContactLanes> lanes;  // the pair loop's contact lanes, one block per thread
+  // How the grain loops (kick and finish: the same ranges, so each core keeps its grains
+  // in its cache) and the pair loop are split among threads, following their speed.
+  WorkSplit grain_split, pair_split;
+  BlowUp blow_up;
+  std::vector<double> applied_fx, applied_fy;  // World::apply_force; empty when none was applied
+
+  double time() const { return static_cast<double>(step) * dt; }
+  bool all_awake() const { return sets.all_awake(grains.size()); }
+  // Slots and lanes for `threads` threads.
+  void reserve_thread_slots(int threads) {
+    if (slots.size() < static_cast<std::size_t>(threads)) {
+      slots.resize(static_cast<std::size_t>(threads));
+      lanes.resize(static_cast<std::size_t>(threads));
+    }
+  }
+  // Moves the intruder to where it is at time(): at its start until it moves, then along its path.
+  void update_intruder() {
+    if (!intruder.present) return;
+    const IntruderPath::State p = intruder_path.at(intruder_moving ? time() : 0.0);
+    const bool moving = intruder_moving && p.moving;
+    intruder.vx = moving ? intruder_path.speed * intruder_path.dir_x : 0.0;
+    intruder.vy = moving ? intruder_path.speed * intruder_path.dir_y : 0.0;
+    intruder.x = p.x;
+    intruder.y = p.y;
+  }
+};
+
+}  // namespace chainscope::sim
