@@ -284,12 +284,34 @@ struct RunReader::Impl {
     info.bodies.mass = read_all<double>("/bodies/mass", H5T_NATIVE_DOUBLE, nb);
     info.bodies.kind = read_all<std::uint8_t>("/bodies/kind", H5T_NATIVE_UINT8, nb);
 
+    check_bodies();
+
     h5::Handle walls = h5::group(H5Gopen2(file, "/walls", H5P_DEFAULT));
     if (!walls.valid()) fail("cannot open group /walls");
     info.walls.xmin = attr_number<double>(walls, "xmin", H5T_NATIVE_DOUBLE);
     info.walls.xmax = attr_number<double>(walls, "xmax", H5T_NATIVE_DOUBLE);
     info.walls.ymin = attr_number<double>(walls, "ymin", H5T_NATIVE_DOUBLE);
     info.walls.ymax = attr_number<double>(walls, "ymax", H5T_NATIVE_DOUBLE);
+    const WallBox& w = info.walls;
+    if (!(std::isfinite(w.xmin) && std::isfinite(w.xmax) && std::isfinite(w.ymin) && std::isfinite(w.ymax) &&
+          w.xmin < w.xmax && w.ymin < w.ymax))
+      fail(fmt::format("/walls gives the cell x {} .. {}, y {} .. {}; each must be finite, minimum below maximum", w.xmin,
+                       w.xmax, w.ymin, w.ymax));
+    if (!(std::isfinite(info.dt) && info.dt >= 0.0)) fail(fmt::format("root attribute dt = {} is not a time step", info.dt));
+  }
+
+  // Radii and masses positive and finite, kinds 0 (grain) or 1 (intruder), at most one
+  // intruder, after the grains (docs/run_file.md, "/bodies").
+  void check_bodies() const {
+    const Bodies& b = info.bodies;
+    for (std::size_t i = 0; i < b.size(); ++i) {
+      if (!(std::isfinite(b.radius[i]) && b.radius[i] > 0.0 && std::isfinite(b.mass[i]) && b.mass[i] > 0.0))
+        fail(fmt::format("body {} has radius {} m and mass {} kg; both must be finite and > 0", i, b.radius[i], b.mass[i]));
+      if (b.kind[i] > static_cast<std::uint8_t>(BodyKind::kIntruder))
+        fail(fmt::format("/bodies/kind[{}] is {}, expected 0 (grain) or 1 (intruder)", i, b.kind[i]));
+      if (b.kind[i] == static_cast<std::uint8_t>(BodyKind::kIntruder) && i + 1 != b.size())
+        fail(fmt::format("/bodies/kind[{}] is 1 (intruder), but the intruder is the last body", i));
+    }
   }
 
   // Counts the frames whose data is all present. In a complete file every size must agree.
@@ -340,10 +362,9 @@ struct RunReader::Impl {
 
     offsets = read_all<std::int64_t>("/frames/contact_offset", H5T_NATIVE_INT64, f + 1);
     if (offsets[0] != 0) fail(fmt::format("/frames/contact_offset[0] is {}, expected 0", offsets[0]));
-    for (hsize_t i = 0; i < f; ++i)
-      if (offsets[i + 1] < offsets[i])
-        fail(fmt::format("/frames/contact_offset decreases at frame {} ({} then {}); the file is damaged", i,
-                         offsets[i], offsets[i + 1]));
+    times = read_all<double>("/frames/time", H5T_NATIVE_DOUBLE, f);
+    steps = read_all<std::int64_t>("/frames/step", H5T_NATIVE_INT64, f);
+    f = valid_frames(f);
     hsize_t m = dims(c_body_a)[0];
     for (hid_t ds : {c_body_b.get(), c_normal_force.get(), c_tangential_force.get(), c_normal.get(), c_point.get()})
       m = std::min(m, dims(ds)[0]);
@@ -355,9 +376,9 @@ struct RunReader::Impl {
       --f;
     }
     offsets.resize(f + 1);
+    times.resize(f);
+    steps.resize(f);
     frame_count = f;
-    times = read_all<double>("/frames/time", H5T_NATIVE_DOUBLE, f);
-    steps = read_all<std::int64_t>("/frames/step", H5T_NATIVE_INT64, f);
 
     const hsize_t n_drag = std::min({rows("/drag/time"), rows("/drag/force"), rows("/drag/force_max")});
     if (complete && (rows("/drag/time") != n_drag || rows("/drag/force") != n_drag || rows("/drag/force_max") != n_drag))
@@ -379,6 +400,74 @@ struct RunReader::Impl {
           fail(fmt::format("inconsistent sizes: {} holds {} rows but /events/time holds {}", e.first, e.second,
                            ev.front().second));
     event_count = n_ev;
+  }
+
+  // A body index as a contact or an event may hold it: a body, or a wall (-1 .. -4).
+  bool is_body_or_wall(std::int64_t b) const { return b >= kWallTop && b < static_cast<std::int64_t>(bodies); }
+
+  // Every value of a frame as read is finite, every contact's bodies exist: the same
+  // checks for every command, so none of them computes on a damaged file.
+  void check_frame(const Frame& fr) const {
+    const auto finite = [](const std::vector<float>& v) {
+      return std::find_if(v.begin(), v.end(), [](float x) { return !std::isfinite(x); }) - v.begin();
+    };
+    for (const auto& [name, values] : {std::pair<const char*, const std::vector<float>*>{"/frames/position", &fr.position},
+                                       {"/frames/velocity", &fr.velocity},
+                                       {"/frames/angle", &fr.angle},
+                                       {"/frames/angular_velocity", &fr.angular_velocity}}) {
+      const auto bad = static_cast<std::size_t>(finite(*values));
+      if (bad < values->size())
+        fail(fmt::format("frame {}: {} holds {} (body {}); the file is damaged", fr.index, name, (*values)[bad],
+                         values->size() > bodies ? bad / 2 : bad));
+    }
+    for (std::size_t i = 0; i < fr.contacts.size(); ++i) {
+      const ContactRecord& c = fr.contacts[i];
+      const auto row = static_cast<std::size_t>(offsets[fr.index]) + i;
+      if (!(c.body_a < bodies))
+        fail(fmt::format("frame {}: /contacts/body_a[{}] is {}, but the file has {} bodies; the file is damaged",
+                         fr.index, row, c.body_a, bodies));
+      if (!is_body_or_wall(c.body_b))
+        fail(fmt::format("frame {}: /contacts/body_b[{}] is {}, expected a body (0 .. {}) or a wall (-1 .. -4); the file "
+                         "is damaged",
+                         fr.index, row, c.body_b, bodies - 1));
+      if (!(std::isfinite(c.normal_force) && std::isfinite(c.tangential_force) && std::isfinite(c.normal[0]) &&
+            std::isfinite(c.normal[1]) && std::isfinite(c.point[0]) && std::isfinite(c.point[1])))
+        fail(fmt::format("frame {}: contact row {} holds a value that is not finite; the file is damaged", fr.index, row));
+    }
+  }
+
+  // In a complete file a bad row is an error; in a `.part` it and the rows after it were
+  // not all written and are left out. Returns the rows to keep.
+  template <class Bad>
+  std::size_t sound_rows(std::size_t n, const char* what, Bad&& bad) const {
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::string problem = bad(i);
+      if (problem.empty()) continue;
+      if (complete) fail(fmt::format("{}[{}] {}; the file is damaged", what, i, problem));
+      return i;
+    }
+    return n;
+  }
+
+  // The frames of the first `f` whose index is sound: finite times and steps, both
+  // increasing, contact offsets not decreasing. In a complete file every frame must be;
+  // in a `.part` the frames from the first unsound one on were not all written (a write
+  // that failed halfway reads back as zeros) and are left out.
+  hsize_t valid_frames(hsize_t f) const {
+    for (hsize_t i = 0; i < f; ++i) {
+      std::string problem;
+      if (!std::isfinite(times[i]))
+        problem = fmt::format("/frames/time[{}] is {}", i, times[i]);
+      else if (i > 0 && !(times[i] > times[i - 1] && steps[i] > steps[i - 1]))
+        problem = fmt::format("frame {} (step {}, t = {} s) does not come after frame {} (step {}, t = {} s)", i, steps[i],
+                              times[i], i - 1, steps[i - 1], times[i - 1]);
+      else if (offsets[i + 1] < offsets[i])
+        problem = fmt::format("/frames/contact_offset decreases at frame {} ({} then {})", i, offsets[i], offsets[i + 1]);
+      if (problem.empty()) continue;
+      if (complete) fail(problem + "; the file is damaged");
+      return i;
+    }
+    return f;
   }
 
   // A killed run's file can hold extents whose chunks never reached the disk, and a
@@ -456,6 +545,7 @@ Frame RunReader::read_frame(std::size_t f) const {
       c.point[1] = point[2 * i + 1];
     }
   }
+  m.check_frame(fr);
   return fr;
 }
 
@@ -466,8 +556,15 @@ std::vector<DragSample> RunReader::read_drag() const {
   const auto time = m.read_all<double>("/drag/time", H5T_NATIVE_DOUBLE, n);
   const auto force = m.read_all<double>("/drag/force", H5T_NATIVE_DOUBLE, n, 2);
   const auto fmax = m.read_all<double>("/drag/force_max", H5T_NATIVE_DOUBLE, n);
-  std::vector<DragSample> out(n);
-  for (hsize_t i = 0; i < n; ++i) {
+  const std::size_t keep = m.sound_rows(n, "/drag", [&](std::size_t i) -> std::string {
+    if (!std::isfinite(time[i]) || (i > 0 && !(time[i] > time[i - 1])))
+      return fmt::format("has time {} s (the row before: {} s)", time[i], i > 0 ? time[i - 1] : 0.0);
+    if (!(std::isfinite(force[2 * i]) && std::isfinite(force[2 * i + 1]) && std::isfinite(fmax[i])))
+      return "holds a force that is not finite";
+    return {};
+  });
+  std::vector<DragSample> out(keep);
+  for (hsize_t i = 0; i < keep; ++i) {
     out[i].time = time[i];
     out[i].force[0] = force[2 * i];
     out[i].force[1] = force[2 * i + 1];
@@ -492,11 +589,18 @@ std::vector<ContactEvent> RunReader::read_events() const {
     step.resize(n);
     for (hsize_t i = 0; i < n; ++i) step[i] = m.info.dt > 0 ? std::llround(time[i] / m.info.dt) : 0;
   }
-  std::vector<ContactEvent> out(n);
-  for (hsize_t i = 0; i < n; ++i) {
+  const std::size_t keep = m.sound_rows(n, "/events", [&](std::size_t i) -> std::string {
     if (kind[i] != static_cast<std::uint8_t>(ContactEventKind::kMade) &&
         kind[i] != static_cast<std::uint8_t>(ContactEventKind::kBroken))
-      m.fail(fmt::format("/events/kind[{}] is {}, expected 1 (made) or 2 (broken)", i, kind[i]));
+      return fmt::format("has kind {}, expected 1 (made) or 2 (broken)", kind[i]);
+    if (!(a[i] < m.bodies) || !m.is_body_or_wall(b[i]))
+      return fmt::format("joins bodies {} and {}; the file has {} bodies (and walls -1 .. -4)", a[i], b[i], m.bodies);
+    if (!std::isfinite(time[i]) || (i > 0 && time[i] < time[i - 1]))
+      return fmt::format("has time {} s (the row before: {} s)", time[i], i > 0 ? time[i - 1] : 0.0);
+    return {};
+  });
+  std::vector<ContactEvent> out(keep);
+  for (hsize_t i = 0; i < keep; ++i) {
     out[i].time = time[i];
     out[i].step = step[i];
     out[i].kind = static_cast<ContactEventKind>(kind[i]);

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include "common/cli_run.hpp"
+#include "common/tiny_run.hpp"
 #include "sim/run_reader.hpp"
 #include "sim/run_writer.hpp"
 
@@ -14,35 +15,10 @@ namespace {
 namespace fs = std::filesystem;
 using chainscope::testing::CliTest;
 using namespace chainscope::sim;
+using chainscope::testing::one_grain_frame;
+using chainscope::testing::one_grain_info;
 
 class RunFileLock : public CliTest {};
-
-RunInfo one_grain_info() {
-  RunInfo info;
-  info.dt = 1e-5;
-  info.bodies.radius = {0.002};
-  info.bodies.mass = {5e-5};
-  info.bodies.kind = {static_cast<std::uint8_t>(BodyKind::kGrain)};
-  info.walls = {-0.02, 0.02, -0.02, 0.02};
-  return info;
-}
-
-Frame one_grain_frame(std::size_t index) {
-  Frame f;
-  f.index = index;
-  f.step = static_cast<std::int64_t>(10 * index);
-  f.time = 1e-4 * static_cast<double>(index);
-  f.position = {0.001f * static_cast<float>(index), 0.0f};
-  f.velocity = {0.1f, 0.0f};
-  f.angle = {0.0f};
-  f.angular_velocity = {0.0f};
-  ContactRecord c;
-  c.body_a = 0;
-  c.body_b = kWallLeft;
-  c.normal_force = 1.0f + static_cast<float>(index);
-  f.contacts = {c};
-  return f;
-}
 
 TEST_F(RunFileLock, SecondWriterIsRefusedAndNamesTheFirst) {
   const std::string scene = two_grain_scene();

@@ -728,3 +728,62 @@ TEST_F(RunFileTest, WriterThatNeverStartedLeavesNoPart) {
   EXPECT_FALSE(fs::exists(dir_ / "run.h5.part"));
   EXPECT_FALSE(fs::exists(dir_ / "run.h5"));
 }
+
+// Every value a command reads is checked as it is read (docs/run_file.md): a contact with
+// a body the file does not have, a position that is not finite, an event or a drag sample
+// out of order are InputError naming the dataset and row.
+TEST_F(RunFileTest, DamagedValuesAreInputErrorWhenRead) {
+  const fs::path path = dir_ / "run.h5";
+  RunData run = make_run(3);
+  run.frames[0].contacts[4].body_a = 4000000000u;
+  run.frames[1].position[7] = std::numeric_limits<float>::quiet_NaN();
+  write_run(path, run);
+  RunReader reader(path);
+  expect_input_error([&] { reader.read_frame(0); }, path, "/contacts/body_a");
+  expect_input_error([&] { reader.read_frame(1); }, path, "/frames/position");
+  EXPECT_NO_THROW(reader.read_frame(2));
+}
+
+TEST_F(RunFileTest, DamagedEventsAndDragAreInputErrorInACompleteFile) {
+  const fs::path path = dir_ / "run.h5";
+  RunData run = make_run(3);
+  run.events[2].body_b = 99999;
+  run.drag[3].force[1] = std::numeric_limits<double>::infinity();
+  write_run(path, run);
+  RunReader reader(path);
+  expect_input_error([&] { reader.read_events(); }, path, "/events[2]");
+  expect_input_error([&] { reader.read_drag(); }, path, "/drag[3]");
+}
+
+// In a `.part` rows that were not all written (a write that failed halfway reads back as
+// zeros) end what is read: every complete frame, event and sample before them is kept.
+TEST_F(RunFileTest, UnwrittenTailOfAPartIsLeftOut) {
+  const fs::path path = dir_ / "run.h5";
+  const RunData run = make_run(5);
+  { RunWriter writer(path); feed(writer, run, 5, false); }
+  const fs::path part = dir_ / "run.h5.part";
+  edit_file(part, [](hid_t f) {
+    const auto zero_last = [&](const char* name, hid_t type, std::size_t bytes) {
+      const hid_t d = H5Dopen2(f, name, H5P_DEFAULT);
+      const hid_t space = H5Dget_space(d);
+      hsize_t n = 0;
+      H5Sget_simple_extent_dims(space, &n, nullptr);
+      const hsize_t start = n - 1, count = 1;
+      H5Sselect_hyperslab(space, H5S_SELECT_SET, &start, nullptr, &count, nullptr);
+      const hid_t mem = H5Screate_simple(1, &count, nullptr);
+      std::vector<unsigned char> zeros(bytes, 0);
+      H5Dwrite(d, type, mem, space, H5P_DEFAULT, zeros.data());
+      H5Sclose(mem);
+      H5Sclose(space);
+      H5Dclose(d);
+    };
+    zero_last("/frames/step", H5T_NATIVE_INT64, 8);
+    zero_last("/events/kind", H5T_NATIVE_UINT8, 1);
+  });
+  RunReader reader(part);
+  EXPECT_EQ(reader.frame_count(), 4u);
+  const std::int64_t last_step = run.frames[4].step;
+  std::size_t events = 0;
+  for (const auto& e : run.events) events += e.step <= last_step;
+  EXPECT_EQ(reader.read_events().size(), events - 1);
+}
