@@ -1,5 +1,6 @@
 // chainscope command line. Exceptions stop here and become exit codes:
-// 0 ok, 1 bad input (InputError, CLI parse errors), 2 run-time failure.
+// 0 ok, 1 bad input (InputError, CLI parse errors), 2 run-time failure, 128 + the signal
+// for a run stopped by SIGINT or SIGTERM (sim::Stopped).
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
 
@@ -8,8 +9,12 @@
 
 #include "apps/commands.hpp"
 #include "sim/errors.hpp"
+#include "sim/hdf5_exit.hpp"
 
 int main(int argc, char** argv) {
+  chainscope::sim::leave_hdf5_files_alone_at_exit();
+  // Progress and summary lines reach a pipe or a log as they are printed.
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
   CLI::App app{"chainscope: DEM of a granular monolayer pushed by an intruder, and its force-chain analyses"};
   app.require_subcommand(1);
   app.set_version_flag("--version", CHAINSCOPE_VERSION);
@@ -29,6 +34,9 @@ int main(int argc, char** argv) {
   } catch (const chainscope::sim::InputError& e) {
     fmt::print(stderr, "chainscope: error: {}\n", e.what());
     return 1;
+  } catch (const chainscope::sim::Stopped& e) {
+    fmt::print(stderr, "chainscope: {}\n", e.what());
+    return 128 + e.signal();
   } catch (const chainscope::sim::RuntimeFailure& e) {
     fmt::print(stderr, "chainscope: run failed: {}\n", e.what());
     return 2;

@@ -12,6 +12,7 @@
 #include "apps/report_fabric.hpp"
 #include "demo_scene.hpp"
 #include "apps/progress_line.hpp"
+#include "apps/stop_on_signals.hpp"
 #include "sim/errors.hpp"
 #include "sim/run_writer.hpp"
 #include "sim/scene_loader.hpp"
@@ -69,6 +70,42 @@ void warn_long_time_step(double dt, double rayleigh_time) {
              dt, dt / rayleigh_time, rayleigh_time, sim::kDtWarnFraction, sim::kDtWarnFraction * rayleigh_time);
 }
 
+// The lines that say what will run: the scene, the packing or grain file, the
+// relaxation, the time step (with a warning above kDtWarnFraction of t_R).
+void print_plan(const SimulateOptions& o, const sim::Scene& scene, const sim::PrepareSummary& prep,
+                const sim::Simulation& simulation) {
+  const auto& info = simulation.info();
+  fmt::print("scene: {}\n", o.scene_file.empty() ? "built-in demo" : o.scene_file);
+  if (prep.packed)
+    fmt::print("packing: {} small + {} large grains, phi = {:.4f}, largest overlap {:.2g} r_small, {:.1f} s\n",
+               prep.packing.counts.small, prep.packing.counts.large, prep.packing.counts.packing_fraction,
+               prep.packing.max_overlap, prep.packing_seconds);
+  else
+    fmt::print("grains: {} from {}\n", info.bodies.grain_count(), scene.grains.file);
+  if (prep.packed && scene.run.relax_time > 0)
+    fmt::print("relaxation: {:.4f} s simulated in {} steps ({:.1f} s), {}\n", prep.relax_time, prep.relax_steps,
+               prep.relax_seconds, prep.at_rest ? "all grains at rest" : "stopped at run.relax_time");
+  fmt::print("time step: {:.4g} s{} (smallest Rayleigh time {:.4g} s); {} steps, {} threads\n", info.dt,
+             scene.run.dt ? "" : " (auto)", simulation.rayleigh_time(), simulation.total_steps(), simulation.threads());
+  warn_long_time_step(info.dt, simulation.rayleigh_time());
+}
+
+void print_summary(const sim::RunSummary& s, const sim::RunInfo& info, const sim::Scene& scene,
+                   const std::filesystem::path& out) {
+  fmt::print("done: {} grains, {} steps, {} frames, {:.1f} s wall, {:.1f} ns per grain-step, {} neighbour builds\n",
+             s.grains, s.steps, s.frames, s.wall_seconds, s.ns_per_grain_step, s.neighbour_builds);
+  fmt::print("mean drag |F_D| = {:.4g} N (intruder floor friction {:.4g} N, not included); held fraction {:.3f}\n",
+             s.mean_drag, info.intruder_floor_friction, s.mean_held_fraction);
+  fmt::print("awake fraction {:.3f} ({} wake-ups{})\n", s.awake_fraction, s.wakes,
+             scene.speed.sleep ? "" : "; sleeping off");
+  if (!scene.speed.frame_skip)
+    fmt::print("frame skip off: {} frames built on steps without a due frame and dropped ({} contacts in them)\n",
+               s.idle_frames, s.idle_frame_contacts);
+  fmt::print("memory: {:.0f} bytes per grain (simulator state)\n",
+             static_cast<double>(s.memory_bytes) / static_cast<double>(std::max<std::size_t>(1, s.grains)));
+  fmt::print("run file: {}\n", out.string());
+}
+
 void run_simulate(const SimulateOptions& o) {
   sim::Scene scene = o.scene_file.empty()
                          ? sim::load_scene_string(kDemoSceneToml, "built-in demo scene", {}, o.overrides)
@@ -82,43 +119,33 @@ void run_simulate(const SimulateOptions& o) {
   if (!o.analyze.empty() && !std::filesystem::is_directory(o.report_dir))
     throw sim::InputError(fmt::format("--report-dir {}: folder does not exist", o.report_dir));
   auto analyses = make_analyses(o);
+  sim::StopRequest stop;
+  const StopOnSignals on_signals(stop);
   ProgressLine progress;
   sim::Simulation simulation(scene, sim::scene_to_toml(scene), scene.run.threads);
-  const sim::PrepareSummary prep = simulation.prepare(progress.callback());
+  simulation.stop_on(&stop);
+  sim::RunSummary summary;
+  try {
+    const sim::PrepareSummary prep = simulation.prepare(progress.callback());
+    progress.clear();
+    print_plan(o, scene, prep, simulation);
+    sim::EventBus bus;
+    bus.subscribe(writer);
+    for (auto& sink : analyses) bus.subscribe(*sink);
+    summary = simulation.run(bus, progress.callback());
+  } catch (const sim::Stopped& e) {
+    progress.clear();
+    writer.close_unfinished(e.what());
+    throw sim::Stopped(e.signal(), fmt::format("{}; {} holds every frame up to then and opens with any HDF5 reader "
+                                               "(chainscope info {})",
+                                               e.what(), writer.part_path().string(), writer.part_path().string()));
+  } catch (const std::exception& e) {
+    progress.clear();
+    writer.close_unfinished(e.what());
+    throw;
+  }
   progress.clear();
-  const auto& info = simulation.info();
-  const std::size_t n = info.bodies.grain_count();
-  fmt::print("scene: {}\n", o.scene_file.empty() ? "built-in demo" : o.scene_file);
-  if (prep.packed)
-    fmt::print("packing: {} small + {} large grains, phi = {:.4f}, largest overlap {:.2g} r_small, {:.1f} s\n",
-               prep.packing.counts.small, prep.packing.counts.large, prep.packing.counts.packing_fraction,
-               prep.packing.max_overlap, prep.packing_seconds);
-  else
-    fmt::print("grains: {} from {}\n", n, scene.grains.file);
-  if (prep.packed && scene.run.relax_time > 0)
-    fmt::print("relaxation: {:.4f} s simulated in {} steps ({:.1f} s), {}\n", prep.relax_time, prep.relax_steps,
-               prep.relax_seconds, prep.at_rest ? "all grains at rest" : "stopped at run.relax_time");
-  fmt::print("time step: {:.4g} s{} (smallest Rayleigh time {:.4g} s); {} steps, {} threads\n", info.dt,
-             scene.run.dt ? "" : " (auto)", simulation.rayleigh_time(), simulation.total_steps(), simulation.threads());
-  warn_long_time_step(info.dt, simulation.rayleigh_time());
-
-  sim::EventBus bus;
-  bus.subscribe(writer);
-  for (auto& sink : analyses) bus.subscribe(*sink);
-  const sim::RunSummary s = simulation.run(bus, progress.callback());
-  progress.clear();
-  fmt::print("done: {} grains, {} steps, {} frames, {:.1f} s wall, {:.1f} ns per grain-step, {} neighbour builds\n",
-             s.grains, s.steps, s.frames, s.wall_seconds, s.ns_per_grain_step, s.neighbour_builds);
-  fmt::print("mean drag |F_D| = {:.4g} N (intruder floor friction {:.4g} N, not included); held fraction {:.3f}\n",
-             s.mean_drag, info.intruder_floor_friction, s.mean_held_fraction);
-  fmt::print("awake fraction {:.3f} ({} wake-ups{})\n", s.awake_fraction, s.wakes,
-             scene.speed.sleep ? "" : "; sleeping off");
-  if (!scene.speed.frame_skip)
-    fmt::print("frame skip off: {} frames built on steps without a due frame and dropped ({} contacts in them)\n",
-               s.idle_frames, s.idle_frame_contacts);
-  fmt::print("memory: {:.0f} bytes per grain (simulator state)\n",
-             static_cast<double>(s.memory_bytes) / static_cast<double>(std::max<std::size_t>(1, s.grains)));
-  fmt::print("run file: {}\n", out.string());
+  print_summary(summary, simulation.info(), scene, out);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -59,13 +60,29 @@ inline Handle attribute(hid_t id) { return {id, H5Aclose}; }
 inline Handle type(hid_t id) { return {id, H5Tclose}; }
 inline Handle plist(hid_t id) { return {id, H5Pclose}; }
 
+// One error's description on one line. HDF5's file drivers describe a failed system call
+// at length (time, file name, descriptor, buffer, sizes): of that, keep the system's error
+// message, e.g. "No space left on device".
+inline std::string error_description(const char* desc) {
+  std::string d(desc);
+  constexpr std::string_view kMessage = "error message = '";
+  if (const auto at = d.find(kMessage); at != std::string::npos) {
+    const auto begin = at + kMessage.size();
+    const auto end = d.find('\'', begin);
+    if (end != std::string::npos) return d.substr(begin, end - begin);
+  }
+  for (char& c : d)
+    if (c == '\n' || c == '\r') c = ' ';
+  return d;
+}
+
 // Collects the descriptions of the current error stack, innermost last, e.g.
 // "unable to open file; truncated file: eof = 1024, sblock->base_addr = 0, stored_eof = 4096".
 inline std::string error_stack_text() {
   std::vector<std::string> lines;
   auto walk = [](unsigned, const H5E_error2_t* err, void* data) -> herr_t {
     auto* out = static_cast<std::vector<std::string>*>(data);
-    if (err->desc != nullptr && err->desc[0] != '\0') out->emplace_back(err->desc);
+    if (err->desc != nullptr && err->desc[0] != '\0') out->push_back(error_description(err->desc));
     return 0;
   };
   H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, walk, &lines);

@@ -43,6 +43,9 @@ struct RunReader::Impl {
   h5::Handle file;
   RunInfo info;
   bool complete = false;
+  std::string truncated;  // HDF5's words when the file is shorter than it says, else empty
+  h5::Handle fapl;        // the file access of a short file
+  std::string stop_reason;
   bool frames_stored = true;
   RunWriterOptions stored;
   hsize_t bodies = 0;
@@ -205,17 +208,40 @@ struct RunReader::Impl {
       fail("not an HDF5 file, so not a chainscope run file (those are written by `chainscope simulate`)");
     hid_t fid = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
     if (fid < 0) {
-      if (h5::error_stack_has_minor(H5E_TRUNCATED))
-        fail(fmt::format("the file is truncated ({}); it was cut short (an interrupted copy or download, a full disk) and "
-                         "cannot be read",
-                         h5::error_stack_text()));
       std::string first_error = h5::error_stack_text();
-      // A writer killed in SWMR mode leaves its "open for writing" mark: read it as SWMR.
-      fid = H5Fopen(path.c_str(), H5F_ACC_RDONLY | H5F_ACC_SWMR_READ, H5P_DEFAULT);
-      if (fid < 0)
+      if (h5::error_stack_has_minor(H5E_TRUNCATED)) truncated = first_error;
+      // A writer killed in SWMR mode leaves its "open for writing" mark, and one whose
+      // write failed (a file size limit) may leave the file shorter than its superblock
+      // says: read both in SWMR mode, which reads what is there. read_info() refuses a
+      // truncated file that claims to be complete (a copy cut short).
+      const hid_t access = truncated.empty() ? H5P_DEFAULT : short_file_access();
+      if (!truncated.empty()) fid = H5Fopen(path.c_str(), H5F_ACC_RDONLY, access);
+      if (fid < 0) fid = H5Fopen(path.c_str(), H5F_ACC_RDONLY | H5F_ACC_SWMR_READ, access);
+      if (fid < 0) {
+        if (!truncated.empty()) fail_truncated();
         fail(fmt::format("HDF5 cannot open it ({}); the file is damaged or truncated", first_error));
+      }
     }
     file = h5::file(fid);
+  }
+
+  // File access that reads a file shorter than its superblock says, as h5clear does
+  // (HDF5's file-access property "skip_eof_check"); what is missing reads as zeros, which
+  // the checks of the index, events and drag samples leave out of a `.part`. Metadata that
+  // is missing fails its checksum: read it once, not again and again as SWMR reading does
+  // for a writer still at work.
+  hid_t short_file_access() {
+    fapl = h5::plist(H5Pcreate(H5P_FILE_ACCESS));
+    hbool_t skip = true;
+    if (H5Pexist(fapl, "skip_eof_check") > 0) (void)H5Pset(fapl, "skip_eof_check", &skip);
+    (void)H5Pset_metadata_read_attempts(fapl, 1);
+    return fapl;
+  }
+
+  [[noreturn]] void fail_truncated() const {
+    fail(fmt::format("the file is truncated ({}); it was cut short (an interrupted copy or download, a full disk) and "
+                     "cannot be read",
+                     truncated));
   }
 
   void check_format() {
@@ -269,6 +295,8 @@ struct RunReader::Impl {
     info.intruder_floor_friction =
         attr_number_or<double>(file, "intruder_floor_friction", H5T_NATIVE_DOUBLE, 0.0);
     complete = attr_number_or<std::int64_t>(file, "complete", H5T_NATIVE_INT64, 0) == 1;
+    if (complete && !truncated.empty()) fail_truncated();
+    if (has_attr(file, "stop_reason")) stop_reason = attr_string(file, "stop_reason");
     frames_stored = attr_number_or<std::int64_t>(file, "output_frames", H5T_NATIVE_INT64, 1) != 0;
     stored.frames = frames_stored;
     stored.contacts = attr_number_or<std::int64_t>(file, "output_contacts", H5T_NATIVE_INT64, 1) != 0;
@@ -483,10 +511,16 @@ RunReader::RunReader(const std::filesystem::path& path) : impl_(std::make_unique
   m.path = path;
   h5::QuietErrors quiet;
   m.open_file();
-  m.check_format();
-  m.read_info();
-  m.read_index();
-  m.probe_last_frame(*this);
+  try {
+    m.check_format();
+    m.read_info();
+    m.read_index();
+    m.probe_last_frame(*this);
+  } catch (const InputError&) {
+    // A file shorter than it says that does not read as a `.part` is a copy cut short.
+    if (!m.truncated.empty()) m.fail_truncated();
+    throw;
+  }
 }
 
 RunReader::~RunReader() = default;
@@ -494,6 +528,7 @@ RunReader::~RunReader() = default;
 const RunInfo& RunReader::info() const { return impl_->info; }
 const std::filesystem::path& RunReader::path() const { return impl_->path; }
 bool RunReader::complete() const { return impl_->complete; }
+const std::string& RunReader::stop_reason() const { return impl_->stop_reason; }
 RunWriterOptions RunReader::stored_output() const { return impl_->stored; }
 std::size_t RunReader::frame_count() const { return impl_->frame_count; }
 std::vector<double> RunReader::frame_times() const { return impl_->times; }

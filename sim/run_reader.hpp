@@ -35,6 +35,10 @@ class RunReader {
   const std::filesystem::path& path() const;
   // True if the writer finished normally (not a killed or failed run).
   bool complete() const;
+  // Why a run that did not finish stopped (root attribute stop_reason: a failure's
+  // message, or the signal that stopped it); empty when the writer ended without saying
+  // (killed) or the run finished.
+  const std::string& stop_reason() const;
   // What the writer was told to store (root attributes output_frames/contacts/events).
   RunWriterOptions stored_output() const;
 

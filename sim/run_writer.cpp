@@ -15,14 +15,19 @@
 // events compressed, `complete = 1`; it replaces `<path>` only at the very end.
 #include "sim/run_writer.hpp"
 
+#include <fcntl.h>
 #include <fmt/core.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cerrno>
+#include <cstring>
 #include <ctime>
 #include <system_error>
 
+#include "sim/disk_reserve.hpp"
 #include "sim/errors.hpp"
 #include "sim/hdf5_handle.hpp"
 #include "sim/part_lock.hpp"
@@ -40,6 +45,10 @@ constexpr hsize_t kRowChunk = 8192;
 // 2 % smaller than level 1 for 7 % more write time; 6 and 9 gain under 1 % more at 2-12x
 // the time (docs/run_file.md, "Chunking and compression").
 constexpr unsigned kDeflateLevel = 4;
+// Disk space reserved beyond a frame's own bytes (sim/disk_reserve.hpp): HDF5's metadata of
+// a flush (chunk indices, object headers, the superblock), and the closing of a run that
+// stops, which also writes its stop_reason.
+constexpr std::uint64_t kMetadataReserve = 256 * 1024;
 
 std::string utc_now_iso8601() {
   const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
@@ -184,6 +193,9 @@ class RunFile {
     const std::int64_t zero = 0;
     append(kOffset, 1, H5T_NATIVE_INT64, &zero);
   }
+
+  // Why a run that did not finish stopped (root attribute stop_reason).
+  void set_stop_reason(const std::string& reason) { attr_string(file_, "stop_reason", reason); }
 
   void set_complete() {
     h5::Handle a = h5::attribute(H5Aopen(file_, "complete", H5P_DEFAULT));
@@ -385,6 +397,10 @@ struct RunWriter::Impl {
   std::unique_ptr<RunFile> file;
   bool started = false;
   bool finished = false;
+  // Nothing more may go into the `.part`: a write failed (HDF5 may have left part of a
+  // flush; the file stays as it is on disk), or the disk had no room for the next frame.
+  bool broken = false;
+  bool full = false;
   hsize_t bodies = 0;
   hsize_t frames = 0;
   hsize_t contacts = 0;
@@ -496,7 +512,39 @@ struct RunWriter::Impl {
     frames += 1;
   }
 
+  // Bytes that writing a frame and what waits for it may add to the `.part`, uncompressed,
+  // with the metadata of the flush.
+  std::uint64_t bytes_for(const Frame& fr) const {
+    const std::uint64_t state = options.frames ? 24 * bodies : 0;  // 2 + 2 floats and 2 floats a body
+    const std::uint64_t contacts = options.contacts ? 32 * fr.contacts.size() : 0;
+    return state + contacts + 25 * pending_events.size() + 32 * pending_drag.size() + 24 + kMetadataReserve;
+  }
+
+  // Reserves `bytes` of the open file `fd` after the end of the space that HDF5 has
+  // allocated in `h5file` (sim/disk_reserve.hpp); throws RuntimeFailure naming the file,
+  // the system's reason and then `what` the bytes are for when the disk cannot take them.
+  static void reserve(int fd, hid_t h5file, const std::filesystem::path& file, std::uint64_t bytes,
+                      const std::string& what) {
+    haddr_t eoa = 0;
+    if (fd < 0 || H5Fget_eoa(h5file, &eoa) < 0) return;
+    const int err = reserve_disk_space(fd, eoa, bytes);
+    if (err != 0)
+      throw RuntimeFailure(fmt::format("writing run file '{}': the disk cannot take the {} bytes ({}) of {}",
+                                       file.string(), bytes, std::strerror(err), what));
+  }
+
+  // After a run that did not finish: records why in the closed `.part`.
+  void write_stop_reason(const std::string& reason) {
+    h5::Handle fid = h5::file(H5Fopen(part.c_str(), H5F_ACC_RDWR, H5P_DEFAULT));
+    if (!fid.valid()) return;
+    RunFile f(part, std::move(fid));
+    f.set_stop_reason(reason);
+    f.close();
+  }
+
   // Writes the final file next to `<path>` from the closed `.part` and returns its path.
+  // Its space (at most that of the `.part`) is reserved first, so a disk too full for it
+  // fails here and not halfway through HDF5's writes.
   std::filesystem::path write_final() {
     std::filesystem::path tmp = path;
     tmp += ".part.final";
@@ -508,6 +556,18 @@ struct RunWriter::Impl {
     if (!fid.valid())
       throw RuntimeFailure(fmt::format("finishing run file: cannot create '{}' ({})", tmp.string(),
                                        h5::error_stack_text()));
+    {
+      const int fd = ::open(tmp.c_str(), O_RDWR | O_CLOEXEC);
+      std::error_code ec;
+      const std::uint64_t size = std::filesystem::file_size(part, ec);
+      try {
+        reserve(fd, fid, tmp, size + kMetadataReserve, "the finished run file");
+      } catch (...) {
+        if (fd >= 0) ::close(fd);
+        throw;
+      }
+      if (fd >= 0) ::close(fd);
+    }
     RunFile dst(tmp, std::move(fid));
     dst.create_layout(info, options, true);
     copy_series(src, dst);
@@ -552,17 +612,38 @@ RunWriter::RunWriter(std::filesystem::path path, RunWriterOptions options) : imp
 
 RunWriter::~RunWriter() {
   if (!impl_ || !impl_->file) return;
-  // Not finished (an exception or a blow-up): keep what arrived after the last frame too,
-  // then close `<path>.part` properly. Never throws; the file stays as `.part`, unless the
-  // run never started: then it holds nothing and goes.
-  h5::QuietErrors quiet;
-  try {
-    if (impl_->started) impl_->write_pending();
-  } catch (...) {
+  // Not finished and not closed by close_unfinished(): the `.part` is closed all the same,
+  // or removed if the run never started (it holds nothing).
+  if (impl_->started) {
+    close_unfinished({});
+    return;
   }
+  h5::QuietErrors quiet;
   impl_->file->close();
   std::error_code ec;
-  if (!impl_->started) std::filesystem::remove(impl_->part, ec);
+  std::filesystem::remove(impl_->part, ec);
+}
+
+void RunWriter::close_unfinished(const std::string& reason) noexcept {
+  Impl& m = *impl_;
+  if (!m.file || !m.started || m.finished) return;
+  h5::QuietErrors quiet;
+  try {
+    if (!m.broken && !m.full) {
+      // What arrived after the last frame: events, drag samples.
+      m.write_pending();
+      m.file->flush();
+    }
+  } catch (...) {
+    m.broken = true;
+  }
+  const bool closed = m.file->close();
+  m.file.reset();
+  try {
+    if (closed && !m.broken && !reason.empty()) m.write_stop_reason(reason);
+  } catch (...) {
+  }
+  m.lock.release();
 }
 
 void RunWriter::on_start(const RunInfo& info) {
@@ -588,10 +669,26 @@ void RunWriter::on(const FrameReady& e) {
   Impl& m = *impl_;
   if (!m.started || m.finished)
     throw RuntimeFailure(fmt::format("run file '{}': a frame arrived outside on_start .. on_finish", m.part.string()));
+  if (m.broken || m.full)
+    throw RuntimeFailure(fmt::format("run file '{}': a frame arrived after writing had failed", m.part.string()));
+  try {
+    m.reserve(m.lock.fd(), m.file->file(), m.part, m.bytes_for(e.frame),
+              fmt::format("frame {}; the run stops here, and the file holds its frames 0 .. {}, readable "
+                          "(chainscope info {})",
+                          m.frames, m.frames - 1, m.part.string()));
+  } catch (...) {
+    m.full = true;
+    throw;
+  }
   h5::QuietErrors quiet;
-  m.write_pending();
-  m.write_frame(e.frame);
-  m.file->flush();
+  try {
+    m.write_pending();
+    m.write_frame(e.frame);
+    m.file->flush();
+  } catch (...) {
+    m.broken = true;
+    throw;
+  }
 }
 
 void RunWriter::on(const ContactMade& e) {

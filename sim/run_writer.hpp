@@ -5,6 +5,7 @@
 #pragma once
 #include <filesystem>
 #include <memory>
+#include <string>
 
 #include "sim/event_sink.hpp"
 
@@ -34,6 +35,12 @@ class RunWriter final : public EventSink {
   void on(const DragSampled& e) override;
   // Flushes, closes and renames `<path>.part` to `<path>`.
   void on_finish() override;
+  // For a run that stops before on_finish (a failure, a signal): writes what arrived after
+  // the last frame, closes `<path>.part` so that any HDF5 reader opens it, and records
+  // `reason` in its root attribute stop_reason (docs/run_file.md). After a failed write or
+  // on a full disk it only closes the file. Never throws; the destructor does the same
+  // without a reason.
+  void close_unfinished(const std::string& reason) noexcept;
 
   const std::filesystem::path& final_path() const;
   std::filesystem::path part_path() const;

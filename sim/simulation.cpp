@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <csignal>
+#include <cstring>
 #include <ctime>
 
 #include "sim/blow_up_diagnosis.hpp"
@@ -98,6 +100,7 @@ PrepareSummary Simulation::prepare(const ProgressFn& progress) {
   if (out.packed) {
     const auto t0 = Clock::now();
     grains = generate_packing(scene_, &out.packing, [&](double f) {
+      stop_if_asked("while packing", 0);
       if (progress) progress(ProgressInfo{"packing", f, 1.0, 0, 0.0, -1.0});
     });
     out.packing_seconds = seconds_since(t0);
@@ -115,6 +118,7 @@ PrepareSummary Simulation::prepare(const ProgressFn& progress) {
     std::int64_t k = 0;
     for (; k < relax_steps_; ++k) {
       // Every step is recorded: the last one is the state at time 0.
+      stop_if_asked("while relaxing", k);
       world_->step(true);
       if (world_->blow_up().detected) fail_blow_up();
       world_->clear_events();
@@ -165,6 +169,16 @@ void Simulation::plan_steps(bool packed) {
   relax_steps_ = packed && scene_.run.relax_time > 0.0 ? run_steps(scene_.run.relax_time, dt_, "run.relax_time") : 0;
   frame_every_ = interval_steps(scene_.run.frame_interval, dt_);
   drag_every_ = interval_steps(scene_.run.drag_interval, dt_);
+}
+
+void Simulation::stop_if_asked(std::string_view phase, std::int64_t step) const {
+  if (!stop_ || !stop_->requested()) return;
+  const int sig = stop_->signal();
+  const char* abbrev = sigabbrev_np(sig);
+  const std::string name = abbrev ? fmt::format("SIG{}", abbrev) : fmt::format("signal {}", sig);
+  if (!phase.empty()) throw Stopped(sig, fmt::format("stopped by {} {}, before the run began", name, phase));
+  throw Stopped(sig, fmt::format("stopped by {} at step {} of {} (t = {:.6g} s)", name, step, total_steps_,
+                                 static_cast<double>(step) * dt_));
 }
 
 void Simulation::fail_blow_up() {
@@ -244,6 +258,7 @@ RunSummary Simulation::run(EventSink& sink, const ProgressFn& progress) {
       pacer.tick("running", r.time, t_end, s, total_steps_);
     }
     w.clear_events();
+    if (s <= total_steps_) stop_if_asked("", s - 1);
   }
   sum.wall_seconds = seconds_since(t0);
   sum.steps = total_steps_;

@@ -7,9 +7,11 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <string_view>
 
 #include "sim/event_sink.hpp"
 #include "sim/packing.hpp"
+#include "sim/stop_request.hpp"
 #include "sim/world.hpp"
 
 namespace chainscope::sim {
@@ -67,6 +69,11 @@ class Simulation {
   // Steps from time 0 to the end. Throws RuntimeFailure on blow-up after delivering what was complete.
   RunSummary run(EventSink& sink, const ProgressFn& progress = {});
 
+  // Checked between blocks of steps (at most 1024 apart), during relaxation and while
+  // packing: once requested, prepare() and run() throw Stopped after delivering every step
+  // done (a run file then holds every frame up to that step).
+  void stop_on(const StopRequest* stop) { stop_ = stop; }
+
   World& world() { return *world_; }
   const Scene& scene() const { return scene_; }
   int threads() const { return threads_; }
@@ -77,6 +84,9 @@ class Simulation {
   void plan_steps(bool packed);
   // InputError naming grains.packing_fraction if the packing cannot start a run.
   void check_packing(const std::vector<GrainInit>& grains) const;
+  // Throws Stopped if a stop was requested; `phase` names the preparation phase, empty
+  // while running (then `step` is the last step done).
+  void stop_if_asked(std::string_view phase, std::int64_t step) const;
   [[noreturn]] void fail_blow_up();
 
   Scene scene_;
@@ -89,6 +99,7 @@ class Simulation {
   std::int64_t frame_every_ = 1, drag_every_ = 1;
   std::unique_ptr<World> world_;
   RunInfo info_;
+  const StopRequest* stop_ = nullptr;
 };
 
 }  // namespace chainscope::sim
