@@ -15,7 +15,7 @@ using chainscope::testing::CliTest;
 class BlowUp : public CliTest {
  protected:
   // A packed 50 mm cell (125 grains at phi = 0.76), the 16 mm intruder from x = -10 mm.
-  chainscope::testing::CliResult jam(const std::string& args) {
+  chainscope::test::CliResult jam(const std::string& args) {
     return run("simulate --set cell.width=0.05 --set cell.height=0.05 --set intruder.start=[-0.01,0] "
                "--set intruder.end=[0.01,0] --set run.relax_time=0.3 " + args + " -o " + path("run.h5"));
   }

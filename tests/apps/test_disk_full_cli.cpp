@@ -25,7 +25,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using chainscope::testing::CliTest;
-using chainscope::testing::slurp;
+using chainscope::test::slurp;
 
 class DiskFull : public CliTest {
  protected:

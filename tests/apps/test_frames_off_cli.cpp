@@ -9,7 +9,7 @@
 namespace {
 
 using chainscope::testing::CliTest;
-using chainscope::testing::slurp;
+using chainscope::test::slurp;
 
 class FramesOff : public CliTest {
  protected:

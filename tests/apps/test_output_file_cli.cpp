@@ -11,7 +11,7 @@ namespace {
 namespace fs = std::filesystem;
 using chainscope::testing::CliTest;
 class OutputFile : public CliTest {};
-using chainscope::testing::slurp;
+using chainscope::test::slurp;
 
 bool has_part_file(const fs::path& dir) {
   for (const auto& e : fs::directory_iterator(dir))
@@ -66,7 +66,7 @@ TEST_F(OutputFile, OutputThatIsNotARegularFileIsRefused) {
 
 TEST_F(OutputFile, EmptyOutputIsRefusedBeforeTheRun) {
   const std::string scene = two_grain_scene();
-  const auto r = chainscope::testing::run_chainscope("simulate " + scene + " -o ''", dir_, dir_);
+  const auto r = chainscope::test::run_chainscope("simulate " + scene + " -o ''", dir_, dir_);
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_NE(r.err.find("-o"), std::string::npos) << r.err;
   EXPECT_EQ(r.out.find("time step"), std::string::npos) << "refused before the run: " << r.out;

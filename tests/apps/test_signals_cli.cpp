@@ -57,7 +57,7 @@ class Signals : public CliTest {
     EXPECT_FALSE(reader.complete());
     EXPECT_GE(reader.frame_count(), frames);
     EXPECT_NE(reader.stop_reason().find(signal_name), std::string::npos) << reader.stop_reason();
-    const std::string err = chainscope::testing::slurp(dir_ / "err.txt");
+    const std::string err = chainscope::test::slurp(dir_ / "err.txt");
     EXPECT_NE(err.find("stopped by " + signal_name), std::string::npos) << err;
   }
 };

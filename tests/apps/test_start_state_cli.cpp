@@ -17,7 +17,7 @@ class StartState : public CliTest {
  protected:
   // A 40 mm cell, the intruder at (-0.01, 0) with radius 8 mm, and the grain file `rows`
   // (after the header line, so the first row is line 2).
-  chainscope::testing::CliResult simulate_rows(const std::string& header, const std::string& rows) {
+  chainscope::test::CliResult simulate_rows(const std::string& header, const std::string& rows) {
     std::filesystem::remove(dir_ / "run.h5.part");
     std::ofstream(dir_ / "grains.csv") << header << "\n" << rows;
     std::ofstream(dir_ / "scene.toml") << "[cell]\nwidth = 0.04\nheight = 0.04\n[grains]\nfile = \"grains.csv\"\n"
@@ -25,7 +25,7 @@ class StartState : public CliTest {
                                           "[run]\nduration = 0.01\n";
     return run("simulate " + path("scene.toml") + " -o " + path("run.h5"));
   }
-  void expect_refused(const chainscope::testing::CliResult& r, const std::string& line, const std::string& why) {
+  void expect_refused(const chainscope::test::CliResult& r, const std::string& line, const std::string& why) {
     EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
     EXPECT_NE(r.err.find("grains.csv:" + line), std::string::npos) << r.err;
     EXPECT_NE(r.err.find(why), std::string::npos) << r.err;

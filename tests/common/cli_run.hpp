@@ -1,45 +1,16 @@
-// Runs the built chainscope binary from a test: its exit code, stdout and stderr, and a
-// scratch folder per test (CliTest) removed afterwards.
+// A fixture for tests of the built chainscope binary: a scratch folder per test, removed
+// afterwards, commands run in it (common/run_chainscope.hpp), and a small scene to run.
 #pragma once
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 
+#include "common/run_chainscope.hpp"
+
 namespace chainscope::testing {
-
-struct CliResult {
-  int exit_code = -1;  // -1 if the process did not exit normally
-  std::string out, err;
-};
-
-inline std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// `args` go to a shell after the binary's name: quote paths with spaces yourself. The
-// binary runs in `cwd` when it is given.
-inline CliResult run_chainscope(const std::string& args, const std::filesystem::path& scratch,
-                                const std::filesystem::path& cwd = {}) {
-  const auto out = scratch / "cli_stdout.txt", err = scratch / "cli_stderr.txt";
-  const std::string cd = cwd.empty() ? "" : "cd '" + cwd.string() + "' && ";
-  const std::string cmd = cd + "'" + std::string(CHAINSCOPE_BINARY) + "' " + args + " >'" + out.string() + "' 2>'" +
-                          err.string() + "'";
-  const int status = std::system(cmd.c_str());
-  CliResult r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
-}
 
 class CliTest : public ::testing::Test {
  protected:
@@ -52,7 +23,7 @@ class CliTest : public ::testing::Test {
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }
 
-  CliResult run(const std::string& args) const { return run_chainscope(args, dir_); }
+  test::CliResult run(const std::string& args) const { return test::run_chainscope(args, dir_); }
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
 
   // Two grains and the intruder in a 40 mm cell, from a grain file: 0.4 s of travel at
