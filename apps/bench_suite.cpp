@@ -10,6 +10,7 @@
 #include "apps/chains_report.hpp"
 #include "apps/report_drag.hpp"
 #include "apps/report_fabric.hpp"
+#include "apps/run_writer_options.hpp"
 #include "graph/block_average.hpp"
 #include "sim/errors.hpp"
 #include "sim/run_writer.hpp"
@@ -196,7 +197,7 @@ std::vector<BenchResult> run_bench(const BenchPlan& plan, const std::filesystem:
     FabricReport fabric(fo, dir);
     DragReport drag(dro, dir);
     ChainReport chains(co, dir);
-    sim::RunWriter writer(dir / "run.h5");
+    sim::RunWriter writer(dir / "run.h5", run_writer_options(scene));
     sim::EventBus bus;
     for (sim::EventSink* s : std::initializer_list<sim::EventSink*>{&writer, &fabric, &drag, &chains}) bus.subscribe(*s);
     const sim::RunSummary sum = sim.run(bus);

@@ -11,10 +11,12 @@
 #include "apps/report_fabric.hpp"
 #include "demo_scene.hpp"
 #include "apps/progress_line.hpp"
+#include "apps/run_writer_options.hpp"
 #include "sim/errors.hpp"
 #include "sim/run_writer.hpp"
 #include "sim/scene_loader.hpp"
 #include "sim/simulation.hpp"
+#include "sim/xdmf_writer.hpp"
 
 namespace chainscope::apps {
 
@@ -78,7 +80,7 @@ void run_simulate(const SimulateOptions& o) {
   fmt::print("time step: {:.4g} s{} (smallest Rayleigh time {:.4g} s); {} steps, {} threads\n", info.dt,
              scene.run.dt ? "" : " (auto)", simulation.rayleigh_time(), simulation.total_steps(), simulation.threads());
 
-  sim::RunWriter writer(out, sim::RunWriterOptions{scene.output.frames, scene.output.contacts, scene.output.events});
+  sim::RunWriter writer(out, run_writer_options(scene));
   sim::EventBus bus;
   bus.subscribe(writer);
   for (auto& sink : analyses) bus.subscribe(*sink);
@@ -96,6 +98,7 @@ void run_simulate(const SimulateOptions& o) {
   fmt::print("memory: {:.0f} bytes per grain (simulator state)\n",
              static_cast<double>(s.memory_bytes) / static_cast<double>(std::max<std::size_t>(1, s.grains)));
   fmt::print("run file: {}\n", out.string());
+  if (std::filesystem::exists(sim::xdmf_path(out))) fmt::print("ParaView: {}\n", sim::xdmf_path(out).string());
 }
 
 }  // namespace

@@ -22,4 +22,14 @@ double bearing_threshold(std::span<const sim::ContactRecord> contacts, const Net
   return options.threshold ? *options.threshold : mean_contact_force(contacts, options.measure);
 }
 
+void classify_contacts(std::span<const sim::ContactRecord> contacts, const NetworkOptions& options,
+                       std::vector<std::uint8_t>& network) {
+  const double threshold = bearing_threshold(contacts, options);
+  network.resize(contacts.size());
+  for (std::size_t i = 0; i < contacts.size(); ++i)
+    network[i] = static_cast<std::uint8_t>(is_bearing(contact_force(contacts[i], options.measure), threshold)
+                                               ? Network::kBearing
+                                               : Network::kDissipative);
+}
+
 }  // namespace chainscope::graph

@@ -9,6 +9,7 @@
 #include <optional>
 #include <span>
 #include <string_view>
+#include <vector>
 
 #include "sim/frame.hpp"
 
@@ -44,5 +45,10 @@ double bearing_threshold(std::span<const sim::ContactRecord> contacts, const Net
 
 // Strictly above the threshold: bearing. Equal or below: dissipative.
 inline bool is_bearing(float force, double threshold) { return static_cast<double>(force) > threshold; }
+
+// The network of each contact (Network::kBearing or kDissipative as a byte), one per
+// contact in order: what the run file stores in /contacts/network (sim::ContactNetworks).
+void classify_contacts(std::span<const sim::ContactRecord> contacts, const NetworkOptions& options,
+                       std::vector<std::uint8_t>& network);
 
 }  // namespace chainscope::graph

@@ -25,6 +25,7 @@
 
 #include "sim/errors.hpp"
 #include "sim/hdf5_handle.hpp"
+#include "sim/xdmf_writer.hpp"
 
 namespace chainscope::sim {
 namespace {
@@ -52,7 +53,7 @@ std::string utc_now_iso8601() {
 // The extendible datasets, in the order they are created.
 enum Series : std::size_t {
   kFrameTime, kFrameStep, kPosition, kVelocity, kAngle, kOmega, kOffset,
-  kContactA, kContactB, kNormalForce, kTangentialForce, kNormal, kPoint,
+  kContactA, kContactB, kNormalForce, kTangentialForce, kNormal, kPoint, kLine, kNetwork,
   kDragTime, kDragForce, kDragForceMax,
   kEventTime, kEventStep, kEventKind, kEventA, kEventB,
   kSeriesCount
@@ -100,6 +101,11 @@ constexpr std::array<SeriesSpec, kSeriesCount> kSpecs{{
      "tangential force, signed along t = (-n_y, n_x)"},
     {"contacts", "normal", f32, 2, kRowChunk, Filter::kFinalOnly, "1", "unit normal from a towards b [contact, (x, y)]"},
     {"contacts", "point", f32, 2, kRowChunk, Filter::kFinalOnly, "m", "contact point [contact, (x, y)]"},
+    {"contacts", "line", i32, 2, kRowChunk, Filter::kFinalOnly, "1",
+     "the contact as a line between body centres, for viewers: (body_a, body_b), or (body_a, body_a) for a "
+     "wall contact"},
+    {"contacts", "network", u8, 1, kRowChunk, Filter::kFinalOnly, "1",
+     "1 bearing, 2 dissipative (f_n above or not above the frame's mean f_n), 0 not classified"},
     {"drag", "time", f64, 1, kIndexChunk, Filter::kNone, "s", "end of the sample interval"},
     {"drag", "force", f64, 2, kIndexChunk, Filter::kNone, "N",
      "resultant of grain forces on the intruder, mean over the interval [sample, (x, y)]"},
@@ -159,6 +165,10 @@ class RunFile {
                   "disk radius; grains 0..N-1, then the intruder at index N");
       write_fixed(g, "mass", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, b.mass, "kg", "mass");
       write_fixed(g, "kind", H5T_STD_U8LE, H5T_NATIVE_UINT8, b.kind, "1", "0 grain, 1 intruder");
+      std::vector<std::uint32_t> id(b.size());
+      for (std::size_t i = 0; i < id.size(); ++i) id[i] = static_cast<std::uint32_t>(i);
+      write_fixed(g, "id", H5T_STD_U32LE, H5T_NATIVE_UINT32, id, "1",
+                  "0 .. B-1, the body index (the points of the XDMF view)");
     }
     {
       h5::Handle g = make_group("walls");
@@ -386,6 +396,7 @@ struct RunWriter::Impl {
   hsize_t bodies = 0;
   hsize_t frames = 0;
   hsize_t contacts = 0;
+  XdmfRun xdmf;  // frame times and contact offsets, for the XDMF file
 
   // Waiting for the next frame (or the end): written together so a flush never splits them.
   std::vector<DragSample> pending_drag;
@@ -398,6 +409,7 @@ struct RunWriter::Impl {
   std::vector<double> da, db, dc;
   std::vector<std::int64_t> i64;
   std::vector<std::uint8_t> u8;
+  std::vector<std::int32_t> line;
 
   void write_pending() {
     RunFile& f = *file;
@@ -484,6 +496,19 @@ struct RunWriter::Impl {
       f.append(kTangentialForce, m, H5T_NATIVE_FLOAT, fb.data());
       f.append(kNormal, m, H5T_NATIVE_FLOAT, fc.data());
       f.append(kPoint, m, H5T_NATIVE_FLOAT, fd.data());
+      line.resize(2 * m);
+      for (hsize_t i = 0; i < m; ++i) {
+        const ContactRecord& c = fr.contacts[i];
+        line[2 * i] = static_cast<std::int32_t>(c.body_a);
+        line[2 * i + 1] = c.body_b >= 0 ? c.body_b : static_cast<std::int32_t>(c.body_a);
+      }
+      f.append(kLine, m, H5T_NATIVE_INT32, line.data());
+      u8.assign(m, 0);
+      if (options.networks) options.networks(fr.contacts, u8);
+      if (u8.size() != m)
+        throw RuntimeFailure(fmt::format("writing run file '{}': frame {} has {} contacts but {} network values",
+                                         part.string(), frames, m, u8.size()));
+      f.append(kNetwork, m, H5T_NATIVE_UINT8, u8.data());
     }
     // The index datasets last: a reader counts a frame once time, step and offset all have it.
     const std::int64_t end = static_cast<std::int64_t>(contacts + m);
@@ -492,6 +517,8 @@ struct RunWriter::Impl {
     f.append(kFrameTime, 1, H5T_NATIVE_DOUBLE, &fr.time);
     contacts += m;
     frames += 1;
+    xdmf.times.push_back(fr.time);
+    xdmf.contact_offsets.push_back(end);
   }
 
   // Writes the final file next to `<path>` from the closed `.part` and returns its path.
@@ -563,6 +590,7 @@ void RunWriter::on_start(const RunInfo& info) {
   m.info = info;
   if (m.info.created.empty()) m.info.created = utc_now_iso8601();
   m.bodies = b.size();
+  m.xdmf = XdmfRun{m.path.filename().string(), b.size(), {}, {0}};
   m.file->create_layout(m.info, m.options, false);
   m.started = true;
   m.file->check(H5Fstart_swmr_write(m.file->file()), "cannot enter SWMR write mode");
@@ -622,6 +650,13 @@ void RunWriter::on_finish() {
                                      done.string(), m.path.string(), ec.message()));
   if (done != m.part) std::filesystem::remove(m.part, ec);
   m.finished = true;
+  // The XDMF file describes the frames' positions; without them there is nothing to show,
+  // and an XDMF file left by an earlier run of the same name would describe another file.
+  const std::filesystem::path xmf = xdmf_path(m.path);
+  if (m.options.frames && m.bodies > 0 && m.frames > 0)
+    write_xdmf(xmf, m.xdmf);
+  else
+    std::filesystem::remove(xmf, ec);
 }
 
 const std::filesystem::path& RunWriter::final_path() const { return impl_->path; }

@@ -1,19 +1,30 @@
 // HDF5 run writer (SPEC 4): an EventSink that stores the stream. The file is written to
 // `<path>.part` and renamed to `<path>` by finish(); a run that is killed or fails leaves
 // `<path>.part`, readable up to its last completed frame (HDF5 SWMR write mode, flushed
-// after every frame), and never touches an existing `<path>`.
+// after every frame), and never touches an existing `<path>`. A finished run also gets
+// its XDMF file `<path without extension>.xmf`, which ParaView opens.
 #pragma once
+#include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
+#include <span>
+#include <vector>
 
 #include "sim/event_sink.hpp"
 
 namespace chainscope::sim {
 
+// The network of each contact of a frame, for /contacts/network: fills `network` with one
+// value per contact, 1 bearing or 2 dissipative. The rule lives with the analyses
+// (graph/network.hpp); the writer only stores what it is given.
+using ContactNetworks = std::function<void(std::span<const ContactRecord> contacts, std::vector<std::uint8_t>& network)>;
+
 struct RunWriterOptions {
   bool frames = true;    // store /frames positions, velocities, angles
   bool contacts = true;  // store /contacts
   bool events = true;    // store /events
+  ContactNetworks networks;  // empty: /contacts/network holds 0 (not classified)
 };
 
 class RunWriter final : public EventSink {
@@ -29,7 +40,8 @@ class RunWriter final : public EventSink {
   void on(const ContactMade& e) override;
   void on(const ContactBroken& e) override;
   void on(const DragSampled& e) override;
-  // Flushes, closes and renames `<path>.part` to `<path>`.
+  // Flushes, closes and renames `<path>.part` to `<path>`, then writes the XDMF file
+  // beside it (sim/xdmf_writer.hpp) if frames were stored.
   void on_finish() override;
 
   const std::filesystem::path& final_path() const;

@@ -387,7 +387,7 @@ TEST_F(RunFileTest, LayoutMatchesSpec) {
 TEST_F(RunFileTest, OutputSwitchesKeepEmptyDatasets) {
   const RunData run = make_run(4);
   const fs::path path = dir_ / "run.h5";
-  write_run(path, run, RunWriterOptions{false, false, false});
+  write_run(path, run, RunWriterOptions{false, false, false, {}});
   RunReader reader(path);
   ASSERT_EQ(reader.frame_count(), 4u);
   for (std::size_t f = 0; f < 4; ++f) {
@@ -402,7 +402,7 @@ TEST_F(RunFileTest, OutputSwitchesKeepEmptyDatasets) {
 
   // Frames off, contacts on: contacts are still stored per frame.
   const fs::path path2 = dir_ / "run2.h5";
-  write_run(path2, run, RunWriterOptions{false, true, true});
+  write_run(path2, run, RunWriterOptions{false, true, true, {}});
   RunReader reader2(path2);
   ASSERT_EQ(reader2.frame_count(), 4u);
   for (std::size_t f = 0; f < 4; ++f) expect_frame_eq(run.frames[f], reader2.read_frame(f), false, true);
