@@ -8,14 +8,27 @@ packages=(
   libtomlplusplus-dev libcli11-dev libfmt-dev libcairo2-dev libomp-dev
   python3 python3-h5py python3-numpy
 )
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if [ ${#missing[@]} -gt 0 ]; then
+# The tools the release suite checks chainscope's files with: ParaView's pvpython reads the
+# XDMF files (tests/apps/test_paraview.cpp). Installed without their recommendations (the
+# ParaView manual alone is larger than ParaView).
+tools=(
+  python3-paraview
+)
+missing_in() {
+  for p in "$@"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || echo "$p"
+  done
+}
+mapfile -t missing < <(missing_in "${packages[@]}")
+mapfile -t missing_tools < <(missing_in "${tools[@]}")
+if [ ${#missing[@]} -gt 0 ] || [ ${#missing_tools[@]} -gt 0 ]; then
   sudo=""
   [ "$(id -u)" -eq 0 ] || sudo="sudo"
-  echo "setup: installing ${missing[*]}" >&2
+  echo "setup: installing ${missing[*]} ${missing_tools[*]}" >&2
   $sudo apt-get update -q
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q "${missing[@]}"
+  apt=($sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y -q)
+  [ ${#missing[@]} -eq 0 ] || "${apt[@]}" "${missing[@]}"
+  # --force-unsafe-io: dpkg does not sync each unpacked file to disk.
+  [ ${#missing_tools[@]} -eq 0 ] || "${apt[@]}" --no-install-recommends -o Dpkg::Options::=--force-unsafe-io \
+    "${missing_tools[@]}"
 fi
