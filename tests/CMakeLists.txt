@@ -1,5 +1,9 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+# Debian's Python, with the h5py, numpy and pandas of scripts/setup.sh (ahead of any other
+# python3 on the PATH), for the tests that run the documentation's recipes.
+find_program(CHAINSCOPE_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(CHAINSCOPE_PYTHON3 NAMES python3)
 # One test executable per module; every *.cpp in tests/<module>/ is part of it.
 foreach(module sim graph tracking apps)
   file(GLOB _tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
@@ -9,7 +13,8 @@ foreach(module sim graph tracking apps)
     target_include_directories(test_${module} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_compile_definitions(test_${module} PRIVATE
       CHAINSCOPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-      CHAINSCOPE_BINARY="$<TARGET_FILE:chainscope>")
+      CHAINSCOPE_BINARY="$<TARGET_FILE:chainscope>"
+      CHAINSCOPE_PYTHON="${CHAINSCOPE_PYTHON3}")
     add_dependencies(test_${module} chainscope)
     gtest_discover_tests(test_${module} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
   endif()

@@ -17,8 +17,8 @@ TEST_F(ParaView, ReadsTheXdmfOfARunAsH5pyReadsTheRunFile) {
   const fs::path run_file = tiny_run();
   ASSERT_TRUE(fs::exists(dir_ / "run.xmf"));
   // An absolute path: ParaView's Xdmf3 reader resolves the run file against the .xmf's folder.
-  const CommandResult r = run("pvpython --force-offscreen-rendering " + source_file("tests/apps/paraview_check.py") +
-                              " " + quoted(dir_ / "run.xmf") + " " + quoted(run_file));
+  const CommandResult r = run(words({"pvpython --force-offscreen-rendering", source_file("tests/apps/paraview_check.py"),
+                                     in_quotes(dir_ / "run.xmf"), in_quotes(run_file)}));
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   // One line per frame checked: the first, the middle and the last.
   EXPECT_NE(r.out.find("frame 0: "), std::string::npos) << r.out;

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <sstream>
 #include <string>
 
@@ -28,20 +29,33 @@ inline std::string slurp(const fs::path& p) {
   return s.str();
 }
 
-// (Appended piece by piece: GCC 12 warns, wrongly, of overlap in "'" + std::string.)
-inline std::string quoted(const fs::path& p) {
+inline std::string in_quotes(const fs::path& p) {
   std::string s(1, '\'');
   s += p.string();
   s += '\'';
   return s;
 }
 
+// Words joined by spaces into one shell command (appended one by one: GCC 12 warns,
+// wrongly, of overlapping copies in "literal" + std::string).
+inline std::string words(std::initializer_list<std::string> parts) {
+  std::string s;
+  for (const auto& p : parts) {
+    if (!s.empty()) s += ' ';
+    s += p;
+  }
+  return s;
+}
+
 // The chainscope binary under test, quoted for a shell.
-inline std::string chainscope() { return quoted(CHAINSCOPE_BINARY); }
+inline std::string chainscope_binary() { return in_quotes(CHAINSCOPE_BINARY); }
+
+// Debian's python3 (with h5py, numpy, pandas), quoted for a shell.
+inline std::string python() { return in_quotes(CHAINSCOPE_PYTHON); }
 
 // A file of the source tree (scripts, docs, test helpers), quoted for a shell.
 inline std::string source_file(const std::string& relative) {
-  return quoted(fs::path(CHAINSCOPE_SOURCE_DIR) / relative);
+  return in_quotes(fs::path(CHAINSCOPE_SOURCE_DIR) / relative);
 }
 
 // True when the suite runs under AddressSanitizer (the asan test preset sets it).
@@ -49,7 +63,7 @@ inline bool sanitized() { return std::getenv("CHAINSCOPE_SANITIZED") != nullptr;
 
 // True if `program` is on the PATH.
 inline bool have_program(const std::string& program) {
-  return std::system(("command -v '" + program + "' >/dev/null 2>&1").c_str()) == 0;
+  return std::system(words({"command -v", in_quotes(program), ">/dev/null 2>&1"}).c_str()) == 0;
 }
 
 // A 60 mm cell of the base case's physics: the intruder moves 4 mm at 10 mm/s into the
@@ -73,8 +87,13 @@ class CliTest : public ::testing::Test {
  protected:
   void SetUp() override {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("chainscope_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" + std::to_string(::getpid()));
+    std::string name = "chainscope_";
+    name += info->test_suite_name();
+    name += '_';
+    name += info->name();
+    name += '_';
+    name += std::to_string(::getpid());
+    dir_ = fs::temp_directory_path() / name;
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -85,7 +104,7 @@ class CliTest : public ::testing::Test {
   // Runs `command` with /bin/sh in the test's folder.
   CommandResult run(const std::string& command) const {
     const fs::path out = dir_ / ".stdout", err = dir_ / ".stderr";
-    const std::string cmd = "cd " + quoted(dir_) + " && ( " + command + " ) >" + quoted(out) + " 2>" + quoted(err);
+    const std::string cmd = words({"cd", in_quotes(dir_), "&& (", command, ") >", in_quotes(out), "2>", in_quotes(err)});
     const int status = std::system(cmd.c_str());
     CommandResult r;
     r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -103,7 +122,7 @@ class CliTest : public ::testing::Test {
   // Simulates the tiny scene into DIR/run.h5 (one thread); fails the test if it does not run.
   fs::path tiny_run() const {
     const fs::path scene = tiny_scene();
-    const CommandResult r = run(chainscope() + " simulate " + quoted(scene) + " --threads 1 -o run.h5");
+    const CommandResult r = run(words({chainscope_binary(), "simulate", in_quotes(scene), "--threads 1 -o run.h5"}));
     EXPECT_EQ(r.exit_code, 0) << r.err;
     return dir_ / "run.h5";
   }
