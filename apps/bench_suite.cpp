@@ -3,11 +3,10 @@
 #include <fmt/core.h>
 
 #include <cmath>
-#include <fstream>
 #include <map>
-#include <sstream>
 
 #include "apps/chains_report.hpp"
+#include "apps/csv_table.hpp"
 #include "apps/report_drag.hpp"
 #include "apps/report_fabric.hpp"
 #include "apps/run_writer_options.hpp"
@@ -55,35 +54,6 @@ std::vector<std::string> all_off_but(const std::string& key) {
   for (const auto& s : kAllOff)
     if (s.rfind(key + "=", 0) != 0) out.push_back(s);
   return out;
-}
-
-// Reads a CSV written by the reports into rows of named fields.
-std::vector<std::map<std::string, std::string>> read_csv(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw sim::RuntimeFailure("bench: the report " + path.string() + " is missing");
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> header;
-  {
-    std::stringstream ss(line);
-    std::string f;
-    while (std::getline(ss, f, ',')) header.push_back(f);
-  }
-  std::vector<std::map<std::string, std::string>> rows;
-  while (std::getline(in, line)) {
-    std::map<std::string, std::string> row;
-    std::stringstream ss(line);
-    std::string f;
-    for (std::size_t c = 0; c < header.size() && std::getline(ss, f, ','); ++c) row[header[c]] = f;
-    rows.push_back(std::move(row));
-  }
-  return rows;
-}
-
-double number(const std::map<std::string, std::string>& row, const std::string& key) {
-  const auto it = row.find(key);
-  if (it == row.end() || it->second.empty()) return std::nan("");
-  return std::stod(it->second);
 }
 
 }  // namespace
@@ -211,26 +181,29 @@ std::vector<BenchResult> run_bench(const BenchPlan& plan, const std::filesystem:
     r.ns_per_grain_step = sum.ns_per_grain_step;
     r.awake_fraction = sum.awake_fraction;
     r.rebuilds = sum.neighbour_builds;
-    const auto ds = read_csv(dir / "drag" / "drag_summary.csv");
-    if (!ds.empty()) r.drag = {number(ds[0], "mean"), number(ds[0], "stderr")};
+    const CsvTable ds = CsvTable::read(dir / "drag" / "drag_summary.csv");
+    if (ds.rows() > 0) r.drag = {ds.number(0, "mean"), ds.number(0, "stderr")};
     double w0 = 0.0, w1 = 0.0;
-    for (const auto& row : read_csv(dir / "fabric" / "fabric_summary.csv")) {
-      if (row.at("network") != "all" || row.at("region") != "roi") continue;
-      r.z = {number(row, "z_mean"), number(row, "z_stderr")};
-      r.rho = {number(row, "rho_mean"), number(row, "rho_stderr")};
-      w0 = number(row, "window_start");
-      w1 = number(row, "window_end");
+    const CsvTable fsum = CsvTable::read(dir / "fabric" / "fabric_summary.csv");
+    for (std::size_t k = 0; k < fsum.rows(); ++k) {
+      if (fsum.text(k, "network") != "all" || fsum.text(k, "region") != "roi") continue;
+      r.z = {fsum.number(k, "z_mean"), fsum.number(k, "z_stderr")};
+      r.rho = {fsum.number(k, "rho_mean"), fsum.number(k, "rho_stderr")};
+      w0 = fsum.number(k, "window_start");
+      w1 = fsum.number(k, "window_end");
     }
     std::vector<double> length;
-    for (const auto& row : read_csv(dir / "fabric" / "chain_length.csv")) {
-      const double t = number(row, "time");
-      if (t >= w0 && t <= w1) length.push_back(number(row, "length_over_dg"));
+    const CsvTable cl = CsvTable::read(dir / "fabric" / "chain_length.csv");
+    for (std::size_t k = 0; k < cl.rows(); ++k) {
+      const double t = cl.number(k, "time");
+      if (t >= w0 && t <= w1) length.push_back(cl.number(k, "length_over_dg"));
     }
     const graph::BlockAverage la = graph::block_average(length);
     r.length = {la.mean, la.std_error};
     double broken = 0.0;
-    for (const auto& row : read_csv(dir / "chains" / "chains.csv"))
-      if (!row.at("broken_time").empty()) broken += 1.0;
+    const CsvTable chains_csv = CsvTable::read(dir / "chains" / "chains.csv");
+    for (std::size_t k = 0; k < chains_csv.rows(); ++k)
+      if (!chains_csv.text(k, "broken_time").empty()) broken += 1.0;
     r.breaks = {broken, std::sqrt(broken)};
     results.push_back(r);
     if (on_result) on_result(r);

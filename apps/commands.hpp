@@ -13,5 +13,6 @@ void add_drag_command(CLI::App& app);
 void add_render_command(CLI::App& app);
 void add_track_chains_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
+void add_report_command(CLI::App& app);
 
 }  // namespace chainscope::apps

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   chainscope::apps::add_render_command(app);
   chainscope::apps::add_track_chains_command(app);
   chainscope::apps::add_bench_command(app);
+  chainscope::apps::add_report_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -9,11 +9,12 @@ packages=(
   python3 python3-h5py python3-numpy
 )
 # The tools the release suite checks chainscope's files with: ParaView's pvpython reads the
-# XDMF files (tests/apps/test_paraview.cpp), pandas runs the recipes of docs/python.md.
+# XDMF files (tests/apps/test_paraview.cpp), pandas runs the recipes of docs/python.md,
+# Chromium shows the report page (tests/apps/test_report.cpp).
 # Installed without their recommendations (the ParaView manual alone is larger than
 # ParaView; pandas would bring SciPy and Matplotlib).
 tools=(
-  python3-paraview python3-pandas
+  python3-paraview python3-pandas chromium
 )
 missing_in() {
   for p in "$@"; do

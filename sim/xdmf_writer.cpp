@@ -9,10 +9,8 @@
 
 #include <fmt/format.h>
 
-#include <cstdio>
-#include <system_error>
-
 #include "sim/errors.hpp"
+#include "sim/whole_file.hpp"
 
 namespace chainscope::sim {
 
@@ -149,20 +147,10 @@ std::string xdmf_text(const XdmfRun& run) {
 }
 
 void write_xdmf(const std::filesystem::path& path, const XdmfRun& run) {
-  const std::string text = xdmf_text(run);
-  std::filesystem::path part = path;
-  part += ".part";
-  std::FILE* f = std::fopen(part.c_str(), "wb");
-  bool ok = f != nullptr && std::fwrite(text.data(), 1, text.size(), f) == text.size();
-  if (f != nullptr) ok = std::fclose(f) == 0 && ok;
-  std::error_code ec;
-  if (ok) std::filesystem::rename(part, path, ec);
-  if (!ok || ec) {
-    std::filesystem::remove(part, ec);
+  if (!write_whole_file(path, xdmf_text(run)))
     throw RuntimeFailure(fmt::format("cannot write the XDMF file '{}' (for ParaView); the run file itself is "
                                      "complete",
                                      path.string()));
-  }
 }
 
 }  // namespace chainscope::sim
