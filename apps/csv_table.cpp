@@ -2,9 +2,11 @@
 
 #include <fmt/core.h>
 
-#include <charconv>
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
+#include <sstream>
 
 #include "sim/errors.hpp"
 
@@ -12,90 +14,85 @@ namespace chainscope::apps {
 
 namespace {
 
-// Splits one record into fields; a quoted field may hold commas, doubled quotes and line
-// breaks, so the record may take several lines of `in`.
-bool next_record(std::istream& in, std::vector<std::string>& fields) {
-  fields.clear();
-  std::string line;
-  if (!std::getline(in, line)) return false;
+// Splits the text into records of fields; throws on an unterminated quote.
+std::vector<std::vector<std::string>> records(const std::string& text, const std::filesystem::path& path) {
+  std::vector<std::vector<std::string>> out;
+  std::vector<std::string> record;
   std::string field;
-  bool quoted = false;
-  for (std::size_t i = 0;; ++i) {
-    if (i == line.size()) {
-      if (!quoted) break;
-      std::string more;  // a line break inside quotes
-      if (!std::getline(in, more)) break;
-      field.push_back('\n');
-      line = std::move(more);
-      i = static_cast<std::size_t>(-1);
-      continue;
-    }
-    const char c = line[i];
+  bool quoted = false, any = false;
+  std::size_t line = 1;
+  for (std::size_t k = 0; k < text.size(); ++k) {
+    const char c = text[k];
     if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+      if (c == '"' && k + 1 < text.size() && text[k + 1] == '"') {
         field.push_back('"');
-        ++i;
+        ++k;
       } else if (c == '"') {
         quoted = false;
       } else {
+        if (c == '\n') ++line;
         field.push_back(c);
       }
-    } else if (c == '"') {
+      continue;
+    }
+    if (c == '"') {
       quoted = true;
+      any = true;
     } else if (c == ',') {
-      fields.push_back(std::move(field));
+      record.push_back(std::move(field));
       field.clear();
-    } else if (c != '\r') {
+      any = true;
+    } else if (c == '\n' || c == '\r') {
+      if (c == '\r' && k + 1 < text.size() && text[k + 1] == '\n') ++k;
+      ++line;
+      if (any || !field.empty()) {
+        record.push_back(std::move(field));
+        out.push_back(std::move(record));
+      }
+      record.clear();
+      field.clear();
+      any = false;
+    } else {
       field.push_back(c);
+      any = true;
     }
   }
-  fields.push_back(std::move(field));
-  return true;
+  if (quoted) throw sim::InputError(fmt::format("{}:{}: a quoted field is not closed", path.string(), line));
+  if (any || !field.empty()) {
+    record.push_back(std::move(field));
+    out.push_back(std::move(record));
+  }
+  return out;
 }
 
 }  // namespace
 
-CsvTable CsvTable::read(const std::filesystem::path& path) {
+CsvTable read_csv_table(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw sim::InputError(fmt::format("cannot read {}", path.string()));
+  if (!in) throw sim::InputError(fmt::format("cannot read the table {}", path.string()));
+  std::ostringstream text;
+  text << in.rdbuf();
+  auto recs = records(text.str(), path);
+  if (recs.empty()) throw sim::InputError(fmt::format("{}: empty, expected a header line", path.string()));
   CsvTable t;
-  t.path_ = path;
-  if (!next_record(in, t.columns_)) throw sim::InputError(fmt::format("{} is empty; expected a header line", path.string()));
-  std::vector<std::string> fields;
-  while (next_record(in, fields)) {
-    if (fields.size() == 1 && fields[0].empty()) continue;  // a blank line
-    if (fields.size() > t.columns_.size())
-      throw sim::InputError(fmt::format("{}, row {}: {} fields for {} columns", path.string(), t.rows_.size() + 1,
-                                        fields.size(), t.columns_.size()));
-    t.rows_.push_back(fields);
+  t.columns = std::move(recs.front());
+  for (std::size_t r = 1; r < recs.size(); ++r) {
+    CsvRow row;
+    for (std::size_t c = 0; c < t.columns.size() && c < recs[r].size(); ++c) row[t.columns[c]] = std::move(recs[r][c]);
+    t.rows.push_back(std::move(row));
   }
   return t;
 }
 
-bool CsvTable::has(std::string_view column) const {
-  for (const auto& c : columns_)
-    if (c == column) return true;
-  return false;
-}
-
-std::size_t CsvTable::index(std::string_view column) const {
-  for (std::size_t k = 0; k < columns_.size(); ++k)
-    if (columns_[k] == column) return k;
-  throw sim::InputError(fmt::format("{} has no column {}", path_.string(), column));
-}
-
-const std::string& CsvTable::text(std::size_t row, std::string_view column) const {
-  static const std::string empty;
-  const std::size_t k = index(column);
-  const auto& r = rows_.at(row);
-  return k < r.size() ? r[k] : empty;
-}
-
-double CsvTable::number(std::size_t row, std::string_view column) const {
-  const std::string& s = text(row, column);
-  double v = std::nan("");
-  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || ptr != s.data() + s.size()) return std::nan("");
+double csv_number(const CsvRow& row, const std::string& column, const std::filesystem::path& path, std::size_t line) {
+  const auto it = row.find(column);
+  if (it == row.end() || it->second.empty()) return std::nan("");
+  const char* begin = it->second.c_str();
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(begin, &end);
+  if (end == begin || *end != '\0')
+    throw sim::InputError(fmt::format("{}: row {}, column {}: `{}` is not a number", path.string(), line, column, it->second));
   return v;
 }
 

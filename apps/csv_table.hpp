@@ -1,34 +1,26 @@
-// Reading back the CSV files the reports write (apps/report_csv.hpp): a header line, then
-// rows; a field may be quoted as RFC 4180 says. For the commands that build on other
-// commands' files (bench, report, sweep).
+// CSV input for the reports' own tables (RFC 4180 as CsvWriter writes it: a header line,
+// fields separated by commas, a quoted field may hold commas, doubled quotes and line breaks).
 #pragma once
-#include <cstddef>
 #include <filesystem>
+#include <map>
 #include <string>
-#include <string_view>
 #include <vector>
 
 namespace chainscope::apps {
 
-class CsvTable {
- public:
-  // Throws InputError naming the file if it cannot be read or a row has more fields than
-  // the header.
-  static CsvTable read(const std::filesystem::path& path);
+using CsvRow = std::map<std::string, std::string>;
 
-  const std::vector<std::string>& columns() const { return columns_; }
-  std::size_t rows() const { return rows_.size(); }
-  bool has(std::string_view column) const;
-  // The field as text; "" for a field the row lacks. InputError for an unknown column.
-  const std::string& text(std::size_t row, std::string_view column) const;
-  // The field as a number; NaN for "", "nan" or text that is not a number.
-  double number(std::size_t row, std::string_view column) const;
-
- private:
-  std::size_t index(std::string_view column) const;
-  std::filesystem::path path_;
-  std::vector<std::string> columns_;
-  std::vector<std::vector<std::string>> rows_;
+struct CsvTable {
+  std::vector<std::string> columns;
+  std::vector<CsvRow> rows;  // each row's fields by column name; a short row lacks the last ones
 };
+
+// Throws InputError naming the file when it cannot be read, has no header, or a quote is
+// left open.
+CsvTable read_csv_table(const std::filesystem::path& path);
+
+// The field as a number: NaN when absent or empty; InputError naming the file, row and
+// column when it is not a number.
+double csv_number(const CsvRow& row, const std::string& column, const std::filesystem::path& path, std::size_t line);
 
 }  // namespace chainscope::apps

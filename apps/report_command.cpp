@@ -34,8 +34,10 @@ struct ReportArgs {
 // The frame the page pictures: the one nearest the middle of the fabric's averaging
 // window, or the middle frame if the window is empty.
 std::size_t pictured_frame(const std::vector<double>& times, const std::filesystem::path& fabric_summary) {
-  const CsvTable s = CsvTable::read(fabric_summary);
-  const double t = s.rows() ? 0.5 * (s.number(0, "window_start") + s.number(0, "window_end")) : std::nan("");
+  const CsvTable s = read_csv_table(fabric_summary);
+  const double t = s.rows.empty() ? std::nan("")
+                                  : 0.5 * (csv_number(s.rows[0], "window_start", fabric_summary, 2) +
+                                           csv_number(s.rows[0], "window_end", fabric_summary, 2));
   if (!std::isfinite(t)) return times.size() / 2;
   std::size_t best = 0;
   for (std::size_t k = 1; k < times.size(); ++k)

@@ -76,6 +76,25 @@ std::string links(const fs::path& folder, std::string_view sub, const std::vecto
   return s + "</p>\n";
 }
 
+// A report's CSV file, read back (apps/csv_table.hpp), by row number and column name.
+class Csv {
+ public:
+  explicit Csv(fs::path path) : path_(std::move(path)), table_(read_csv_table(path_)) {}
+  std::size_t rows() const { return table_.rows.size(); }
+  std::string text(std::size_t row, const std::string& column) const {
+    const auto it = table_.rows[row].find(column);
+    return it == table_.rows[row].end() ? std::string() : it->second;
+  }
+  // NaN for an empty field; InputError naming the file for one that is not a number.
+  double number(std::size_t row, const std::string& column) const {
+    return csv_number(table_.rows[row], column, path_, row + 2);
+  }
+
+ private:
+  fs::path path_;
+  CsvTable table_;
+};
+
 struct Table {
   std::vector<std::string> head;
   std::vector<std::vector<std::string>> rows;  // cells are HTML already
@@ -155,7 +174,7 @@ std::string summary_section(const ReportPageInput& in) {
 }
 
 std::string drag_section(const fs::path& dir) {
-  const CsvTable s = CsvTable::read(dir / "drag" / "drag_summary.csv");
+  const Csv s(dir / "drag" / "drag_summary.csv");
   std::string body = figure(dir / "drag" / "drag.png", "F_D(t), the averaging window shaded, its mean dashed");
   if (s.rows() > 0)
     body += key_values({{"averaging window", fmt::format("t = {} .. {} s, {} samples", num(s.number(0, "window_start")),
@@ -169,7 +188,7 @@ std::string drag_section(const fs::path& dir) {
 }
 
 std::string fabric_section(const fs::path& dir) {
-  const CsvTable s = CsvTable::read(dir / "fabric" / "fabric_summary.csv");
+  const Csv s(dir / "fabric" / "fabric_summary.csv");
   std::string body = figure(dir / "fabric" / "fabric_networks.png",
                             "Anisotropy rho and coordination Z of the three networks, whole cell and ROI");
   Table t{{"network", "region", "frames", "non-rattlers", "Z", "rho"}, {}};
@@ -189,7 +208,7 @@ std::string fabric_section(const fs::path& dir) {
 
 std::string chains_section(const fs::path& dir, const std::optional<std::uint64_t>& drawn) {
   const fs::path c = dir / "chains";
-  const CsvTable chains = CsvTable::read(c / "chains.csv");
+  const Csv chains(c / "chains.csv");
   std::map<std::string, std::pair<std::size_t, std::size_t>> by_orientation;  // found, broken
   std::vector<double> lifetimes;
   for (std::size_t r = 0; r < chains.rows(); ++r) {
@@ -222,7 +241,7 @@ std::string chains_section(const fs::path& dir, const std::optional<std::uint64_
   body += figure(c / "drag_breaks.png", "F_D around the breaks");
   body += "<h3>Creep</h3>\n";
   body += figure(c / "creep_mean.png", "Mean creep of the broken chains by label, parallel and transverse");
-  const CsvTable extent = CsvTable::read(c / "creep_extent.csv");
+  const Csv extent(c / "creep_extent.csv");
   Table e{{"orientation", "fraction of the lifetime", "still from label", "labels", "chains"}, {}};
   for (std::size_t r = 0; r < extent.rows(); ++r)
     e.rows.push_back({escaped(extent.text(r, "orientation")), escaped(extent.text(r, "fraction")),
@@ -241,11 +260,11 @@ std::string chains_section(const fs::path& dir, const std::optional<std::uint64_
 }
 
 std::string cavity_section(const fs::path& dir) {
-  const CsvTable cavity = CsvTable::read(dir / "fabric" / "cavity.csv");
-  const CsvTable length = CsvTable::read(dir / "fabric" / "chain_length.csv");
-  const CsvTable s = CsvTable::read(dir / "fabric" / "fabric_summary.csv");
+  const Csv cavity(dir / "fabric" / "cavity.csv");
+  const Csv length(dir / "fabric" / "chain_length.csv");
+  const Csv s(dir / "fabric" / "fabric_summary.csv");
   const double t0 = s.rows() ? s.number(0, "window_start") : std::nan(""), t1 = s.rows() ? s.number(0, "window_end") : t0;
-  const auto mean_in_window = [&](const CsvTable& t, std::string_view column) {
+  const auto mean_in_window = [&](const Csv& t, const std::string& column) {
     double sum = 0.0;
     std::size_t n = 0;
     for (std::size_t r = 0; r < t.rows(); ++r)

@@ -11,7 +11,12 @@
 namespace {
 
 using namespace chainscope::testing;
-using chainscope::apps::CsvTable;
+using chainscope::apps::CsvRow;
+using chainscope::apps::read_csv_table;
+
+double number(const CsvRow& row, const std::string& column) {
+  return chainscope::apps::csv_number(row, column, "a report CSV", 0);
+}
 
 class Report : public CliTest {
  protected:
@@ -53,24 +58,24 @@ TEST_F(Report, PageHoldsTheReportsTablesFiguresAndLinks) {
   EXPECT_EQ(page.find("src=\"http"), std::string::npos) << "the page must not load anything from elsewhere";
   EXPECT_EQ(page.find("<script"), std::string::npos);
   // Its numbers are those of the CSV files.
-  const CsvTable drag = CsvTable::read(dir_ / "rep" / "drag" / "drag_summary.csv");
-  EXPECT_NE(page.find(fmt::format("{:.4g} &plusmn; {:.2g}", drag.number(0, "mean"), drag.number(0, "stderr"))),
+  const CsvRow drag = read_csv_table(dir_ / "rep" / "drag" / "drag_summary.csv").rows.at(0);
+  EXPECT_NE(page.find(fmt::format("{:.4g} &plusmn; {:.2g}", number(drag, "mean"), number(drag, "stderr"))),
             std::string::npos);
-  const CsvTable fabric = CsvTable::read(dir_ / "rep" / "fabric" / "fabric_summary.csv");
-  ASSERT_EQ(fabric.rows(), 3u * 11u);  // three networks x (cell, roi, I..IX)
-  for (std::size_t r = 0; r < fabric.rows(); ++r) {
-    if (fabric.text(r, "frames") == "0") continue;
-    const std::string cell = fmt::format("<td>{:.4g} &plusmn; {:.2g}</td><td>{:.4g} &plusmn; {:.2g}</td>",
-                                         fabric.number(r, "z_mean"), fabric.number(r, "z_stderr"),
-                                         fabric.number(r, "rho_mean"), fabric.number(r, "rho_stderr"));
-    EXPECT_NE(page.find(cell), std::string::npos) << fabric.text(r, "network") << " " << fabric.text(r, "region");
+  const auto fabric = read_csv_table(dir_ / "rep" / "fabric" / "fabric_summary.csv").rows;
+  ASSERT_EQ(fabric.size(), 3u * 11u);  // three networks x (cell, roi, I..IX)
+  for (const CsvRow& row : fabric) {
+    if (row.at("frames") == "0") continue;
+    const std::string cell =
+        fmt::format("<td>{:.4g} &plusmn; {:.2g}</td><td>{:.4g} &plusmn; {:.2g}</td>", number(row, "z_mean"),
+                    number(row, "z_stderr"), number(row, "rho_mean"), number(row, "rho_stderr"));
+    EXPECT_NE(page.find(cell), std::string::npos) << row.at("network") << " " << row.at("region");
   }
-  const CsvTable chains = CsvTable::read(dir_ / "rep" / "chains" / "chains.csv");
+  const auto chains = read_csv_table(dir_ / "rep" / "chains" / "chains.csv").rows;
   std::size_t broken = 0;
   for (const char* orientation : {"parallel", "transverse"}) {
     std::size_t n = 0, b = 0;
-    for (std::size_t r = 0; r < chains.rows(); ++r)
-      if (chains.text(r, "orientation") == orientation) ++n, b += chains.text(r, "broken_time").empty() ? 0 : 1;
+    for (const CsvRow& row : chains)
+      if (row.at("orientation") == orientation) ++n, b += row.at("broken_time").empty() ? 0 : 1;
     if (n > 0) {
       EXPECT_NE(page.find(fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td></tr>", orientation, n, b)),
                 std::string::npos)
@@ -79,7 +84,7 @@ TEST_F(Report, PageHoldsTheReportsTablesFiguresAndLinks) {
     broken += b;
   }
   EXPECT_GT(broken, 0u);
-  EXPECT_NE(reported_.out.find(fmt::format("{} chains ({} broken)", chains.rows(), broken)), std::string::npos)
+  EXPECT_NE(reported_.out.find(fmt::format("{} chains ({} broken)", chains.size(), broken)), std::string::npos)
       << reported_.out;
 }
 
