@@ -15,6 +15,7 @@
 #include "apps/csv_table.hpp"
 #include "sim/errors.hpp"
 #include "sim/whole_file.hpp"
+#include "sim/xml_escape.hpp"
 
 namespace chainscope::apps {
 
@@ -22,20 +23,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string escaped(std::string_view text) {
-  std::string s;
-  s.reserve(text.size());
-  for (const char c : text) {
-    switch (c) {
-      case '&': s += "&amp;"; break;
-      case '<': s += "&lt;"; break;
-      case '>': s += "&gt;"; break;
-      case '"': s += "&quot;"; break;
-      default: s.push_back(c);
-    }
-  }
-  return s;
-}
+using sim::xml_escaped;
 
 std::string base64(const std::string& bytes) {
   using namespace boost::archive::iterators;
@@ -65,14 +53,14 @@ std::string mean_pm(double mean, double se) { return std::isnan(mean) ? "-" : nu
 std::string figure(const fs::path& png, std::string_view caption) {
   if (!fs::exists(png)) return {};
   return fmt::format("<figure><img src=\"data:image/png;base64,{}\" alt=\"{}\"><figcaption>{}</figcaption></figure>\n",
-                     base64(read_bytes(png)), escaped(caption), escaped(caption));
+                     base64(read_bytes(png)), xml_escaped(caption), xml_escaped(caption));
 }
 
 // Links to the CSV files of a section, relative to the page.
 std::string links(const fs::path& folder, std::string_view sub, const std::vector<std::string>& files) {
   std::string s = "<p class=\"files\">Files:";
   for (const auto& f : files)
-    if (fs::exists(folder / sub / f)) s += fmt::format(" <a href=\"{}/{}\">{}</a>", sub, escaped(f), escaped(f));
+    if (fs::exists(folder / sub / f)) s += fmt::format(" <a href=\"{}/{}\">{}</a>", sub, xml_escaped(f), xml_escaped(f));
   return s + "</p>\n";
 }
 
@@ -100,7 +88,7 @@ struct Table {
   std::vector<std::vector<std::string>> rows;  // cells are HTML already
   std::string html() const {
     std::string s = "<table><thead><tr>";
-    for (const auto& h : head) s += "<th>" + escaped(h) + "</th>";
+    for (const auto& h : head) s += "<th>" + xml_escaped(h) + "</th>";
     s += "</tr></thead><tbody>\n";
     for (const auto& r : rows) {
       s += "<tr>";
@@ -114,12 +102,12 @@ struct Table {
 // Two columns: what, value.
 Table key_values(std::initializer_list<std::pair<std::string, std::string>> items) {
   Table t{{"", ""}, {}};
-  for (const auto& [k, v] : items) t.rows.push_back({escaped(k), v});
+  for (const auto& [k, v] : items) t.rows.push_back({xml_escaped(k), v});
   return t;
 }
 
 std::string section(std::string_view id, std::string_view title, const std::string& body) {
-  return fmt::format("<section id=\"{}\"><h2>{}</h2>\n{}</section>\n", id, escaped(title), body);
+  return fmt::format("<section id=\"{}\"><h2>{}</h2>\n{}</section>\n", id, xml_escaped(title), body);
 }
 
 std::string scene_section(const ReportPageInput& in) {
@@ -132,11 +120,11 @@ std::string scene_section(const ReportPageInput& in) {
                                                "{:.4g} : {:.4g}; {}, seed {}",
                                                s.grains.packing_fraction, s.grains.diameters[0], s.grains.diameters[1],
                                                s.grains.number_ratio[0], s.grains.number_ratio[1],
-                                               escaped(s.grains.material), s.grains.seed)
-                                 : "from " + escaped(s.grains.file)},
+                                               xml_escaped(s.grains.material), s.grains.seed)
+                                 : "from " + xml_escaped(s.grains.file)},
                   {"intruder", s.intruder.enabled
                                    ? fmt::format("diameter {:.4g} m, {}, from {} to {} at V0 = {:.4g} m/s",
-                                                 s.intruder.diameter, escaped(s.intruder.material),
+                                                 s.intruder.diameter, xml_escaped(s.intruder.material),
                                                  vec(s.intruder.start), vec(s.intruder.end), s.intruder.speed)
                                    : "none"},
                   {"basal friction", fmt::format("mu_s {:.3g}, mu_d {:.3g}, mu_iw {:.3g}, scale {:.3g}",
@@ -155,7 +143,7 @@ std::string scene_section(const ReportPageInput& in) {
                              "intruder in red, the cavity in blue",
                              in.network_time));
   body += "<details><summary>The scene as stored in the run file (every key)</summary><pre>" +
-          escaped(in.info.scene_toml) + "</pre></details>\n";
+          xml_escaped(in.info.scene_toml) + "</pre></details>\n";
   return section("scene", "Scene", body);
 }
 
@@ -163,8 +151,8 @@ std::string summary_section(const ReportPageInput& in) {
   const sim::Bodies& b = in.info.bodies;
   return section(
       "run", "Run summary",
-      key_values({{"run file", escaped(in.run_file.string()) + (in.complete ? "" : " (unfinished: its completed frames)")},
-                  {"written", escaped(in.info.created) + " by chainscope " + escaped(in.info.chainscope_version)},
+      key_values({{"run file", xml_escaped(in.run_file.string()) + (in.complete ? "" : " (unfinished: its completed frames)")},
+                  {"written", xml_escaped(in.info.created) + " by chainscope " + xml_escaped(in.info.chainscope_version)},
                   {"bodies", fmt::format("{} grains{}", b.grain_count(), b.intruder_index() >= 0 ? " and the intruder" : "")},
                   {"frames", fmt::format("{}, t = {:.4g} .. {:.4g} s", in.frames, in.first_time, in.last_time)},
                   {"contacts", fmt::format("{:.1f} a frame on average", in.mean_contacts)},
@@ -193,7 +181,7 @@ std::string fabric_section(const fs::path& dir) {
                             "Anisotropy rho and coordination Z of the three networks, whole cell and ROI");
   Table t{{"network", "region", "frames", "non-rattlers", "Z", "rho"}, {}};
   for (std::size_t r = 0; r < s.rows(); ++r)
-    t.rows.push_back({escaped(s.text(r, "network")), escaped(s.text(r, "region")), escaped(s.text(r, "frames")),
+    t.rows.push_back({xml_escaped(s.text(r, "network")), xml_escaped(s.text(r, "region")), xml_escaped(s.text(r, "frames")),
                       num(s.number(r, "n_mean"), 4), mean_pm(s.number(r, "z_mean"), s.number(r, "z_stderr")),
                       mean_pm(s.number(r, "rho_mean"), s.number(r, "rho_stderr"))});
   if (s.rows() > 0)
@@ -220,7 +208,7 @@ std::string chains_section(const fs::path& dir, const std::optional<std::uint64_
   }
   Table counts{{"orientation", "chains", "broken"}, {}};
   for (const auto& [o, n] : by_orientation)
-    counts.rows.push_back({escaped(o), std::to_string(n.first), std::to_string(n.second)});
+    counts.rows.push_back({xml_escaped(o), std::to_string(n.first), std::to_string(n.second)});
   std::string body = counts.html();
   if (!lifetimes.empty()) {
     std::sort(lifetimes.begin(), lifetimes.end());
@@ -244,12 +232,12 @@ std::string chains_section(const fs::path& dir, const std::optional<std::uint64_
   const Csv extent(c / "creep_extent.csv");
   Table e{{"orientation", "fraction of the lifetime", "still from label", "labels", "chains"}, {}};
   for (std::size_t r = 0; r < extent.rows(); ++r)
-    e.rows.push_back({escaped(extent.text(r, "orientation")), escaped(extent.text(r, "fraction")),
-                      extent.text(r, "still_from_label").empty() ? "none" : escaped(extent.text(r, "still_from_label")),
-                      escaped(extent.text(r, "last_label")), escaped(extent.text(r, "chains"))});
+    e.rows.push_back({xml_escaped(extent.text(r, "orientation")), xml_escaped(extent.text(r, "fraction")),
+                      extent.text(r, "still_from_label").empty() ? "none" : xml_escaped(extent.text(r, "still_from_label")),
+                      xml_escaped(extent.text(r, "last_label")), xml_escaped(extent.text(r, "chains"))});
   if (extent.rows() > 0) {
     body += fmt::format("<p>The first label from which the mean creep stays under {} d_g:</p>\n",
-                        escaped(extent.text(0, "threshold")));
+                        xml_escaped(extent.text(0, "threshold")));
     body += e.html();
   }
   std::vector<std::string> files{"chains.csv", "breaks.csv", "drag_breaks.csv", "creep.csv", "creep_mean.csv",
@@ -292,9 +280,9 @@ nav a { margin-right: 1em; } .files a { margin-left: 0.6em; } pre { background: 
 
 fs::path write_report_page(const ReportPageInput& in) {
   std::string page = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n";
-  page += "<title>chainscope report: " + escaped(in.run_file.filename().string()) + "</title>\n";
+  page += "<title>chainscope report: " + xml_escaped(in.run_file.filename().string()) + "</title>\n";
   page += "<style>" + std::string(kStyle) + "</style></head><body>\n";
-  page += "<h1>chainscope report: " + escaped(in.run_file.filename().string()) + "</h1>\n";
+  page += "<h1>chainscope report: " + xml_escaped(in.run_file.filename().string()) + "</h1>\n";
   page += "<nav><a href=\"#scene\">Scene</a><a href=\"#run\">Run</a><a href=\"#drag\">Drag</a><a href=\"#fabric\">Fabric</a>"
           "<a href=\"#chains\">Chains and creep</a><a href=\"#cavity\">Cavity</a></nav>\n";
   page += scene_section(in);

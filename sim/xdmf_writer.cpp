@@ -11,6 +11,7 @@
 
 #include "sim/errors.hpp"
 #include "sim/whole_file.hpp"
+#include "sim/xml_escape.hpp"
 
 namespace chainscope::sim {
 
@@ -41,21 +42,6 @@ void whole_item(fmt::memory_buffer& out, const std::string& file, const char* da
 
 void attribute(fmt::memory_buffer& out, const char* name, const char* kind, const char* center) {
   fmt::format_to(std::back_inserter(out), R"(<Attribute Name="{}" AttributeType="{}" Center="{}">)", name, kind, center);
-}
-
-// XML attribute values are numbers and names chosen here, except the run file's name.
-std::string xml_escaped(const std::string& text) {
-  std::string s;
-  for (const char c : text) {
-    switch (c) {
-      case '&': s += "&amp;"; break;
-      case '<': s += "&lt;"; break;
-      case '>': s += "&gt;"; break;
-      case '"': s += "&quot;"; break;
-      default: s.push_back(c);
-    }
-  }
-  return s;
 }
 
 }  // namespace
