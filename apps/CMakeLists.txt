@@ -13,4 +13,22 @@ target_link_libraries(chainscope_apps PUBLIC chainscope_tracking chainscope_grap
 
 add_executable(chainscope main.cpp)
 target_link_libraries(chainscope PRIVATE chainscope_apps)
+
+# MPI (Debian's OpenMPI) for `sweep` and `bench` under mpirun: only apps/mpi/ and the program
+# link it; the libraries and the tests do not. Without it those commands run in one process.
+option(CHAINSCOPE_WITH_MPI "Share sweep and bench runs over MPI when CMake finds it" ON)
+if(CHAINSCOPE_WITH_MPI)
+  find_package(MPI COMPONENTS C)
+endif()
+if(CHAINSCOPE_WITH_MPI AND MPI_C_FOUND)
+  add_library(chainscope_mpi STATIC ${CMAKE_CURRENT_SOURCE_DIR}/mpi/mpi_work_queue.cpp)
+  target_link_libraries(chainscope_mpi PUBLIC chainscope_apps PRIVATE MPI::MPI_C)
+  # The C interface from C++: not the removed C++ bindings that mpi.h would pull in.
+  target_compile_definitions(chainscope_mpi PRIVATE OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
+  target_link_libraries(chainscope PRIVATE chainscope_mpi)
+  target_compile_definitions(chainscope PRIVATE CHAINSCOPE_WITH_MPI)
+  message(STATUS "chainscope: sweep and bench share their runs over MPI (${MPI_C_LIBRARIES})")
+else()
+  message(STATUS "chainscope: no MPI; sweep and bench run in one process")
+endif()
 set_target_properties(chainscope PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

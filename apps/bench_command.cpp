@@ -14,6 +14,7 @@
 #include "apps/commands.hpp"
 #include "apps/plot.hpp"
 #include "apps/report_csv.hpp"
+#include "apps/work_queue.hpp"
 #include "sim/errors.hpp"
 #include "sim/scene_loader.hpp"
 
@@ -227,6 +228,11 @@ void run(const BenchOptions& o) {
                              (machine + (o.quick ? "-quick" : "") + (o.seeds > 0 ? "-ensemble" : "") + ".csv")
                        : std::filesystem::path(o.output);
   if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
+  // The runs are shared by the processes of an MPI job (apps/work_queue.hpp), or run here.
+  const std::unique_ptr<WorkQueue> queue = make_work_queue();
+  if (queue->size() > 1 && o.work_dir.empty())
+    throw sim::InputError("under mpirun, give --work-dir: a folder every rank sees (the default is this process's "
+                          "own temporary folder)");
   // Absolute: the runs' grains.file names point into it, and a relative name would be taken
   // from the scene file's folder.
   const std::filesystem::path work = std::filesystem::absolute(
@@ -234,13 +240,18 @@ void run(const BenchOptions& o) {
                          : std::filesystem::path(o.work_dir));
   if (std::filesystem::exists(work) && !std::filesystem::is_empty(work))
     throw sim::InputError(fmt::format("--work-dir {}: exists and is not empty", work.string()));
-  fmt::print("chainscope bench: {} runs of the {} (work in {})\n", plan.variants.size(), plan.scene_origin, work.string());
-  print_header();
+  queue->barrier();  // every rank has looked at the folder before any writes into it
+  if (queue->is_root())
+    fmt::print("chainscope bench: {} runs of the {} on {} process{} (work in {})\n", plan.variants.size(),
+               plan.scene_origin, queue->size(), queue->size() == 1 ? "" : "es", work.string());
+  std::fflush(stdout);
   std::vector<BenchResult> done;
-  const auto results = run_bench(plan, work, [&](const BenchResult& r) {
+  const auto results = run_bench(plan, work, *queue, [&](const BenchResult& r) {
+    if (done.empty()) print_header();
     done.push_back(r);
     print_row(r, baseline_of(r, done));
   });
+  if (!queue->is_root()) return;
   fmt::print("grains {}, steps {} (first run); errors against each run's baseline, '/se' in its standard errors\n",
              results.front().grains, results.front().steps);
   write_csv(out, machine, results);

@@ -4,17 +4,17 @@
 
 #include <cmath>
 #include <algorithm>
+#include <cstdlib>
 #include <map>
+#include <numeric>
 #include <tuple>
 
-#include "apps/chains_report.hpp"
 #include "apps/csv_table.hpp"
-#include "apps/report_drag.hpp"
-#include "apps/report_fabric.hpp"
-#include "apps/run_writer_options.hpp"
-#include "graph/block_average.hpp"
+#include "apps/reported_run.hpp"
+#include "apps/run_metrics.hpp"
+#include "apps/sweep_plan.hpp"
+#include "graph/network.hpp"
 #include "sim/errors.hpp"
-#include "sim/run_writer.hpp"
 #include "sim/scene_loader.hpp"
 #include "sim/simulation.hpp"
 
@@ -65,27 +65,6 @@ std::vector<std::pair<std::string, std::string>> dt_ladder(double dt) {
   return {{"all skips, dt x2", fmt::format("run.dt={:.6g}", 2.0 * dt)},
           {"all skips, dt x4", fmt::format("run.dt={:.6g}", 4.0 * dt)},
           {"all skips, dt auto", "run.dt=auto"}};
-}
-
-// A report of a run of the bench; a missing one is the bench's own failure.
-CsvTable report_table(const std::filesystem::path& path) {
-  if (!std::filesystem::exists(path)) throw sim::RuntimeFailure("bench: the report " + path.string() + " is missing");
-  return read_csv_table(path);
-}
-
-double number(const CsvRow& row, const std::string& key, const std::filesystem::path& path) {
-  return csv_number(row, key, path, 0);
-}
-
-Measured mean_and_stderr(const std::vector<double>& v) {
-  const auto n = static_cast<double>(v.size());
-  double mean = 0.0;
-  for (const double x : v) mean += x;
-  mean /= n;
-  double var = 0.0;
-  for (const double x : v) var += (x - mean) * (x - mean);
-  // Sample variance (n - 1): the spread of independent samples.
-  return {mean, v.size() > 1 ? std::sqrt(var / (n - 1.0) / n) : std::nan("")};
 }
 
 struct Observable {
@@ -164,7 +143,7 @@ PairedComparison compare_paired(const std::vector<double>& reference, const std:
                                       reference.size(), variant.size()));
   std::vector<double> d(reference.size());
   for (std::size_t k = 0; k < d.size(); ++k) d[k] = variant[k] - reference[k];
-  return {reference.size(), mean_and_stderr(reference), mean_and_stderr(variant), mean_and_stderr(d)};
+  return {reference.size(), ensemble_mean(reference), ensemble_mean(variant), ensemble_mean(d)};
 }
 
 std::vector<EnsembleRow> summarise_ensemble(const std::vector<BenchResult>& results) {
@@ -252,98 +231,131 @@ std::vector<BenchResult> read_bench_table(const std::filesystem::path& path) {
   return out;
 }
 
-std::vector<BenchResult> run_bench(const BenchPlan& plan, const std::filesystem::path& work_dir,
+namespace {
+
+// The packing a seed's runs start from: packed and relaxed once with the bench scene's
+// settings, positions at rest.
+std::filesystem::path packing_file(const std::filesystem::path& work_dir, std::uint64_t seed) {
+  return work_dir / (seed == 0 ? std::string("bench_grains.csv") : fmt::format("bench_grains_seed{}.csv", seed));
+}
+
+void write_packing(const BenchPlan& plan, const std::filesystem::path& work_dir, std::uint64_t seed) {
+  std::vector<std::string> sets;
+  if (seed != 0) sets.push_back(fmt::format("grains.seed={}", seed));
+  const sim::Scene scene = sim::load_scene_string(plan.scene_toml, plan.scene_origin, plan.scene_dir, sets);
+  sim::Simulation s(scene, sim::scene_to_toml(scene), 1);
+  s.prepare();
+  const auto& g = s.world().grains();
+  std::vector<sim::GrainInit> out;
+  for (std::size_t k = 0; k < g.size(); ++k) out.push_back({g.x[k], g.y[k], g.radius[k], 0.0, 0.0, 0.0});
+  sim::write_grain_file(packing_file(work_dir, seed), out);
+}
+
+// Runs variant i from its seed's packing in work_dir/run<i>.
+BenchResult run_variant(const BenchPlan& plan, const std::filesystem::path& work_dir, std::size_t i) {
+  const BenchVariant& v = plan.variants[i];
+  std::filesystem::path grains = packing_file(work_dir, v.seed);
+  if (v.perturbation != 0.0) {
+    auto g = sim::read_grain_file(grains);
+    g.front().x += v.perturbation;
+    grains = work_dir / fmt::format("bench_grains_{:02}.csv", i);
+    sim::write_grain_file(grains, g);
+  }
+  auto overrides = with(v.overrides, {"grains.file=" + grains.string()});
+  const sim::Scene scene = sim::load_scene_string(plan.scene_toml, plan.scene_origin, plan.scene_dir, overrides);
+  const std::filesystem::path dir = work_dir / fmt::format("run{:02}", i);
+  std::filesystem::create_directories(dir);
+  sim::Simulation sim(scene, sim::scene_to_toml(scene), v.threads);
+  sim.prepare();
+  const sim::RunSummary sum = run_with_reports(sim, scene, dir, false);
+
+  BenchResult r;
+  r.variant = v;
+  r.dt = sim.info().dt;
+  r.grains = sum.grains;
+  r.steps = sum.steps;
+  r.wall_seconds = sum.wall_seconds;
+  r.ns_per_grain_step = sum.ns_per_grain_step;
+  r.awake_fraction = sum.awake_fraction;
+  r.rebuilds = sum.neighbour_builds;
+  const RunMetrics m = read_run_metrics(dir);
+  r.drag = m.drag;
+  r.z = m.z[static_cast<std::size_t>(graph::Network::kAll)];
+  r.rho = m.rho[static_cast<std::size_t>(graph::Network::kAll)];
+  r.length = m.length;
+  r.breaks = m.breaks;
+  return r;
+}
+
+// What a rank sends rank 0 of a run: the measured numbers, space-separated, each in its
+// shortest round-trip form (the variant is known from the task's number).
+std::string measured_text(const BenchResult& r) {
+  return fmt::format("{} {} {} {} {} {} {} {} {} {} {} {} {} {} {} {} {}", r.dt, r.grains, r.steps, r.wall_seconds,
+                     r.ns_per_grain_step, r.awake_fraction, r.rebuilds, r.drag.value, r.drag.stderr_, r.z.value,
+                     r.z.stderr_, r.rho.value, r.rho.stderr_, r.length.value, r.length.stderr_, r.breaks.value,
+                     r.breaks.stderr_);
+}
+
+BenchResult from_measured_text(const BenchVariant& v, const std::string& text) {
+  std::vector<double> x;
+  const char* p = text.c_str();
+  for (char* end = nullptr;; p = end) {
+    const double d = std::strtod(p, &end);
+    if (end == p) break;
+    x.push_back(d);
+  }
+  if (x.size() != 17) throw sim::RuntimeFailure(fmt::format("bench: the run of `{}` sent `{}`", v.name(), text));
+  BenchResult r;
+  r.variant = v;
+  std::size_t k = 0;
+  r.dt = x[k++];
+  r.grains = static_cast<std::size_t>(x[k++]);
+  r.steps = static_cast<std::int64_t>(x[k++]);
+  r.wall_seconds = x[k++];
+  r.ns_per_grain_step = x[k++];
+  r.awake_fraction = x[k++];
+  r.rebuilds = static_cast<std::int64_t>(x[k++]);
+  for (Measured* m : {&r.drag, &r.z, &r.rho, &r.length, &r.breaks}) {
+    m->value = x[k++];
+    m->stderr_ = x[k++];
+  }
+  return r;
+}
+
+}  // namespace
+
+std::vector<BenchResult> run_bench(const BenchPlan& plan, const std::filesystem::path& work_dir, WorkQueue& queue,
                                    const std::function<void(const BenchResult&)>& on_result) {
   std::filesystem::create_directories(work_dir);
-  // One relaxed packing per seed: pack and relax once with the reference settings, then
-  // start every variant of that seed from the same grain file (positions at rest).
-  std::map<std::uint64_t, std::filesystem::path> packings;
-  const auto packing = [&](std::uint64_t seed) {
-    const auto found = packings.find(seed);
-    if (found != packings.end()) return found->second;
-    const std::filesystem::path csv =
-        work_dir / (seed == 0 ? std::string("bench_grains.csv") : fmt::format("bench_grains_seed{}.csv", seed));
-    std::vector<std::string> sets;
-    if (seed != 0) sets.push_back(fmt::format("grains.seed={}", seed));
-    const sim::Scene scene = sim::load_scene_string(plan.scene_toml, plan.scene_origin, plan.scene_dir, sets);
-    sim::Simulation s(scene, sim::scene_to_toml(scene), 1);
-    s.prepare();
-    const auto& g = s.world().grains();
-    std::vector<sim::GrainInit> out;
-    for (std::size_t k = 0; k < g.size(); ++k) out.push_back({g.x[k], g.y[k], g.radius[k], 0.0, 0.0, 0.0});
-    sim::write_grain_file(csv, out);
-    packings[seed] = csv;
-    return csv;
-  };
+  // First every seed's packing, then the runs, each pass shared by the queue's processes.
+  std::vector<std::uint64_t> seeds;
+  for (const BenchVariant& v : plan.variants)
+    if (std::find(seeds.begin(), seeds.end(), v.seed) == seeds.end()) seeds.push_back(v.seed);
+  std::vector<std::size_t> order(seeds.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  queue.run(order, [&](std::size_t k) {
+    write_packing(plan, work_dir, seeds[k]);
+    return std::string();
+  });
+  // The runs longest first (grains x steps: the larger time steps last).
+  order.assign(plan.variants.size(), 0);
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::vector<double> cost(order.size());
+  for (std::size_t i = 0; i < order.size(); ++i)
+    cost[i] = estimated_run_cost(
+        sim::load_scene_string(plan.scene_toml, plan.scene_origin, plan.scene_dir, plan.variants[i].overrides));
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cost[a] > cost[b]; });
+  const std::vector<std::string> sent = queue.run(order, [&](std::size_t i) {
+    const BenchResult r = run_variant(plan, work_dir, i);
+    fmt::print("bench: rank {}: {} done in {:.1f} s\n", queue.rank(), r.variant.name(), r.wall_seconds);
+    std::fflush(stdout);
+    return measured_text(r);
+  });
   std::vector<BenchResult> results;
+  if (!queue.is_root()) return results;
   for (std::size_t i = 0; i < plan.variants.size(); ++i) {
-    const BenchVariant& v = plan.variants[i];
-    const std::filesystem::path grains_csv = packing(v.seed);
-    std::filesystem::path grains = grains_csv;
-    if (v.perturbation != 0.0) {
-      auto g = sim::read_grain_file(grains_csv);
-      g.front().x += v.perturbation;
-      grains = work_dir / fmt::format("bench_grains_{:02}.csv", i);
-      sim::write_grain_file(grains, g);
-    }
-    auto overrides = with(v.overrides, {"grains.file=" + grains.string()});
-    const sim::Scene scene = sim::load_scene_string(plan.scene_toml, plan.scene_origin, plan.scene_dir, overrides);
-    const std::filesystem::path dir = work_dir / fmt::format("run{:02}", i);
-    std::filesystem::create_directories(dir);
-    sim::Simulation sim(scene, sim::scene_to_toml(scene), v.threads);
-    sim.prepare();
-    FabricOptions fo;
-    fo.print_table = false;
-    fo.figures = false;
-    DragOptions dro;
-    dro.print_table = false;
-    dro.figures = false;
-    ChainReportOptions co;
-    co.figures = false;
-    co.print_summary = false;
-    FabricReport fabric(fo, dir);
-    DragReport drag(dro, dir);
-    ChainReport chains(co, dir);
-    sim::RunWriter writer(dir / "run.h5", run_writer_options(scene));
-    sim::EventBus bus;
-    for (sim::EventSink* s : std::initializer_list<sim::EventSink*>{&writer, &fabric, &drag, &chains}) bus.subscribe(*s);
-    const sim::RunSummary sum = sim.run(bus);
-
-    BenchResult r;
-    r.variant = v;
-    r.dt = sim.info().dt;
-    r.grains = sum.grains;
-    r.steps = sum.steps;
-    r.wall_seconds = sum.wall_seconds;
-    r.ns_per_grain_step = sum.ns_per_grain_step;
-    r.awake_fraction = sum.awake_fraction;
-    r.rebuilds = sum.neighbour_builds;
-    const auto drag_path = dir / "drag" / "drag_summary.csv";
-    const auto ds = report_table(drag_path).rows;
-    if (!ds.empty()) r.drag = {number(ds[0], "mean", drag_path), number(ds[0], "stderr", drag_path)};
-    double w0 = 0.0, w1 = 0.0;
-    const auto fabric_path = dir / "fabric" / "fabric_summary.csv";
-    for (const auto& row : report_table(fabric_path).rows) {
-      if (row.at("network") != "all" || row.at("region") != "roi") continue;
-      r.z = {number(row, "z_mean", fabric_path), number(row, "z_stderr", fabric_path)};
-      r.rho = {number(row, "rho_mean", fabric_path), number(row, "rho_stderr", fabric_path)};
-      w0 = number(row, "window_start", fabric_path);
-      w1 = number(row, "window_end", fabric_path);
-    }
-    std::vector<double> length;
-    const auto length_path = dir / "fabric" / "chain_length.csv";
-    for (const auto& row : report_table(length_path).rows) {
-      const double t = number(row, "time", length_path);
-      if (t >= w0 && t <= w1) length.push_back(number(row, "length_over_dg", length_path));
-    }
-    const graph::BlockAverage la = graph::block_average(length);
-    r.length = {la.mean, la.std_error};
-    double broken = 0.0;
-    for (const auto& row : report_table(dir / "chains" / "chains.csv").rows)
-      if (!row.at("broken_time").empty()) broken += 1.0;
-    r.breaks = {broken, std::sqrt(broken)};
-    results.push_back(r);
-    if (on_result) on_result(r);
+    results.push_back(from_measured_text(plan.variants[i], sent[i]));
+    if (on_result) on_result(results.back());
   }
   return results;
 }

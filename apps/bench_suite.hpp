@@ -12,13 +12,10 @@
 #include <string>
 #include <vector>
 
-namespace chainscope::apps {
+#include "apps/run_metrics.hpp"
+#include "apps/work_queue.hpp"
 
-// A time-averaged observable and its standard error (block averaging; for a count, sqrt(n)).
-struct Measured {
-  double value = 0.0;
-  double stderr_ = 0.0;
-};
+namespace chainscope::apps {
 
 struct BenchVariant {
   std::string kind;                    // "reference", "all skips", "all skips, dt x2", ...
@@ -103,9 +100,11 @@ std::vector<EnsembleRow> summarise_ensemble(const std::vector<BenchResult>& resu
 // disjoint seed ranges run at once. Throws InputError naming the file and the row.
 std::vector<BenchResult> read_bench_table(const std::filesystem::path& path);
 
-// Runs every variant in `work_dir` (created; run files and reports go there). `on_result`
-// is called after each run.
-std::vector<BenchResult> run_bench(const BenchPlan& plan, const std::filesystem::path& work_dir,
+// Runs every variant in `work_dir` (created; run files and reports go there; under MPI a
+// folder every rank sees), the longest first, shared by the processes of `queue`
+// (apps/work_queue.hpp). Rank 0 gets the results in plan order, `on_result` called on each
+// at the end; the other ranks get none.
+std::vector<BenchResult> run_bench(const BenchPlan& plan, const std::filesystem::path& work_dir, WorkQueue& queue,
                                    const std::function<void(const BenchResult&)>& on_result);
 
 }  // namespace chainscope::apps

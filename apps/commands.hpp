@@ -14,5 +14,6 @@ void add_render_command(CLI::App& app);
 void add_track_chains_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
 void add_report_command(CLI::App& app);
+void add_sweep_command(CLI::App& app);
 
 }  // namespace chainscope::apps

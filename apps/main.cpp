@@ -7,7 +7,11 @@
 #include <exception>
 
 #include "apps/commands.hpp"
+#include "apps/work_queue.hpp"
 #include "sim/errors.hpp"
+#ifdef CHAINSCOPE_WITH_MPI
+#include "apps/mpi/mpi_work_queue.hpp"
+#endif
 
 int main(int argc, char** argv) {
   CLI::App app{"chainscope: DEM of a granular monolayer pushed by an intruder, and its force-chain analyses"};
@@ -22,6 +26,12 @@ int main(int argc, char** argv) {
   chainscope::apps::add_track_chains_command(app);
   chainscope::apps::add_bench_command(app);
   chainscope::apps::add_report_command(app);
+  chainscope::apps::add_sweep_command(app);
+#ifdef CHAINSCOPE_WITH_MPI
+  // Started as a rank of a job: sweep and bench share their runs over MPI. MPI starts only
+  // when one of them asks for the queue, never for the other commands.
+  if (chainscope::apps::launched_by_mpi()) chainscope::apps::set_work_queue_factory(chainscope::apps::make_mpi_work_queue);
+#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -11,6 +11,7 @@
 #include <string>
 #include <string_view>
 #include <type_traits>
+#include <vector>
 
 #include "sim/errors.hpp"
 
@@ -20,12 +21,18 @@ class CsvWriter {
  public:
   CsvWriter() = default;
   CsvWriter(const std::filesystem::path& path, std::initializer_list<std::string_view> columns) { open(path, columns); }
+  CsvWriter(const std::filesystem::path& path, const std::vector<std::string>& columns) {
+    open(path, std::vector<std::string_view>(columns.begin(), columns.end()));
+  }
   ~CsvWriter() { close(); }
   CsvWriter(const CsvWriter&) = delete;
   CsvWriter& operator=(const CsvWriter&) = delete;
 
   // Throws InputError if the file cannot be created (e.g. the folder is read-only).
   void open(const std::filesystem::path& path, std::initializer_list<std::string_view> columns) {
+    open(path, std::vector<std::string_view>(columns));
+  }
+  void open(const std::filesystem::path& path, const std::vector<std::string_view>& columns) {
     close();
     file_ = std::fopen(path.c_str(), "wb");
     if (!file_) throw sim::InputError("cannot write " + path.string());
@@ -46,8 +53,14 @@ class CsvWriter {
   void row(const Fields&... fields) {
     bool first = true;
     ((append_field(fields, first)), ...);
-    buffer_.push_back('\n');
-    if (buffer_.size() > (1u << 16)) flush();
+    end_row();
+  }
+  // One row of as many fields as the file has columns, built at run time.
+  template <class Field>
+  void row_of(const std::vector<Field>& fields) {
+    bool first = true;
+    for (const auto& f : fields) append_field(f, first);
+    end_row();
   }
 
   void flush() {
@@ -62,6 +75,10 @@ class CsvWriter {
   }
 
  private:
+  void end_row() {
+    buffer_.push_back('\n');
+    if (buffer_.size() > (1u << 16)) flush();
+  }
   template <class T>
   void append_field(const T& v, bool& first) {
     if (!first) buffer_.push_back(',');

@@ -8,13 +8,14 @@ packages=(
   libtomlplusplus-dev libcli11-dev libfmt-dev libcairo2-dev libomp-dev
   python3 python3-h5py python3-numpy
 )
-# The tools the release suite checks chainscope's files with: ParaView's pvpython reads the
-# XDMF files (tests/apps/test_paraview.cpp), pandas runs the recipes of docs/python.md,
-# Chromium shows the report page (tests/apps/test_report.cpp).
-# Installed without their recommendations (the ParaView manual alone is larger than
-# ParaView; pandas would bring SciPy and Matplotlib).
+# OpenMPI, which `sweep` and `bench` share their runs over (docs/sweep.md), and the tools the
+# release suite checks chainscope's files with: ParaView's pvpython reads the XDMF files
+# (tests/apps/test_paraview.cpp), pandas runs the recipes of docs/python.md, Chromium shows
+# the report page (tests/apps/test_report.cpp). Installed without their recommendations
+# (the ParaView manual alone is larger than ParaView; pandas would bring SciPy and
+# Matplotlib, libopenmpi-dev a Fortran compiler).
 tools=(
-  python3-paraview python3-pandas chromium
+  openmpi-bin libopenmpi-dev python3-paraview python3-pandas chromium
 )
 missing_in() {
   for p in "$@"; do

@@ -3,6 +3,7 @@
 // that holds the same numbers), and every CSV the commands write is named on the page.
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <regex>
 #include <set>
 
@@ -26,6 +27,8 @@ TEST_F(PythonRecipes, EveryRecipeRunsAndEveryCsvIsCovered) {
     ASSERT_EQ(r.exit_code, 0) << report << ": " << r.err;
   }
   ASSERT_EQ(run(words({chainscope_binary(), "scene scene.toml --pack grains.csv"})).exit_code, 0);
+  std::ofstream(dir_ / "sweep.toml") << "scene = \"scene.toml\"\nseeds = 2\n";
+  ASSERT_EQ(run(words({chainscope_binary(), "sweep sweep.toml -o sweep"})).exit_code, 0);
   fs::create_directories(dir_ / "bench" / "results");
   for (const char* f : {"vm.csv", "vm-ensemble-default-seeds-13-summary.csv"})
     fs::copy_file(fs::path(CHAINSCOPE_SOURCE_DIR) / "bench" / "results" / f, dir_ / "bench" / "results" / f);
@@ -49,7 +52,7 @@ TEST_F(PythonRecipes, EveryRecipeRunsAndEveryCsvIsCovered) {
     seen.insert(name);
     EXPECT_NE(doc.find(name), std::string::npos) << name << " is written but docs/python.md has no recipe for it";
   }
-  EXPECT_GE(seen.size(), 15u);  // drag 2, fabric 4, chains 7, grains, bench 2
+  EXPECT_GE(seen.size(), 17u);  // drag 2, fabric 4, chains 7, grains, bench 2, sweep 2
 }
 
 }  // namespace

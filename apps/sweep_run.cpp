@@ -1,0 +1,105 @@
+#include "apps/sweep_run.hpp"
+
+#include <fmt/core.h>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "apps/csv_table.hpp"
+#include "apps/report_csv.hpp"
+#include "apps/reported_run.hpp"
+#include "sim/errors.hpp"
+#include "sim/scene_loader.hpp"
+#include "sim/simulation.hpp"
+#include "sim/whole_file.hpp"
+
+namespace chainscope::apps {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kMetrics = "metrics.csv";
+constexpr const char* kScene = "scene.toml";  // the run's resolved scene, written first
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Simulates with the three reports in-situ and returns the summary of the run.
+sim::RunSummary simulate(const SweepPlan& plan, const SweepRun& run, const fs::path& dir) {
+  const sim::Scene scene = sim::load_scene_string(plan.scene_toml, plan.scene_origin, plan.scene_dir, run.overrides);
+  sim::Simulation simulation(scene, sim::scene_to_toml(scene), plan.threads);
+  simulation.prepare();
+  return run_with_reports(simulation, scene, dir, true);
+}
+
+}  // namespace
+
+bool sweep_run_finished(const fs::path& folder, const std::string& scene_toml) {
+  if (!fs::exists(folder / kMetrics)) return false;
+  if (read_text(folder / kScene) != scene_toml)
+    throw sim::InputError(fmt::format("{} holds a finished run of another scene than the sweep file now gives (see its "
+                                      "{}); write this sweep to another folder with -o, or move that one away",
+                                      folder.string(), kScene));
+  return true;
+}
+
+void prepare_run_folder(const fs::path& folder) {
+  std::error_code ec;
+  fs::remove_all(folder, ec);
+  fs::create_directories(folder, ec);
+  if (!fs::is_directory(folder))
+    throw sim::InputError(fmt::format("cannot create the run folder {}{}", folder.string(), ec ? ": " + ec.message() : ""));
+}
+
+std::string run_sweep_run(const SweepPlan& plan, const SweepRun& run, const fs::path& root, int rank) {
+  const fs::path dir = root / run.folder;
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    prepare_run_folder(dir);
+    if (!sim::write_whole_file(dir / kScene, run.scene_toml))
+      throw sim::InputError(fmt::format("cannot write {}", (dir / kScene).string()));
+    const sim::RunSummary summary = simulate(plan, run, dir);
+    const RunMetrics m = read_run_metrics(dir);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    {
+      CsvWriter w(dir / "metrics.csv.part", {"observable", "value", "stderr"});
+      for (const auto& [name, v] : named_metrics(m)) w.row(name, v.value, v.stderr_);
+      w.row("wall_seconds", seconds, "");
+      w.row("grains", summary.grains, "");
+      w.row("steps", summary.steps, "");
+      w.row("rank", rank, "");
+    }
+    fs::rename(dir / "metrics.csv.part", dir / kMetrics);
+    fmt::print("sweep: rank {}: {} done in {:.1f} s\n", rank, run.folder.string(), seconds);
+    std::fflush(stdout);
+    return {};
+  } catch (const std::exception& e) {
+    const std::string message = fmt::format("{}: {}", run.folder.string(), e.what());
+    sim::write_whole_file(dir / "failed.txt", message + "\n");
+    fmt::print(stderr, "sweep: rank {}: {} failed: {}\n", rank, run.folder.string(), e.what());
+    std::fflush(stderr);
+    return message;
+  }
+}
+
+std::vector<std::pair<std::string, Measured>> read_metrics_file(const fs::path& folder) {
+  const fs::path path = folder / kMetrics;
+  const CsvTable t = read_csv_table(path);
+  std::vector<std::pair<std::string, Measured>> named = named_metrics(RunMetrics{});
+  for (auto& [name, v] : named) {
+    std::size_t r = 0;
+    while (r < t.rows.size() && t.rows[r].at("observable") != name) ++r;
+    if (r == t.rows.size()) throw sim::InputError(fmt::format("{}: no row for {}", path.string(), name));
+    v = {csv_number(t.rows[r], "value", path, r + 2), csv_number(t.rows[r], "stderr", path, r + 2)};
+  }
+  return named;
+}
+
+}  // namespace chainscope::apps
