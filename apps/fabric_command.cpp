@@ -1,4 +1,5 @@
-// chainscope fabric run.h5 [-o DIR]: regional fabric report (SPEC 5; apps/report_fabric.hpp).
+// chainscope fabric run.h5 [-o DIR]: regional fabric report (docs/analyses.md, sections 3-7;
+// apps/report_fabric.hpp).
 #include <fmt/core.h>
 
 #include <cstdio>
@@ -9,6 +10,7 @@
 #include "apps/report_fabric.hpp"
 #include "apps/report_options.hpp"
 #include "apps/report_replay.hpp"
+#include "apps/run_file_needs.hpp"
 #include "sim/run_reader.hpp"
 
 namespace chainscope::apps {
@@ -28,6 +30,7 @@ void run_fabric(const FabricArgs& a) {
   if (!reader.complete())
     fmt::print(stderr, "chainscope: note: {} is from an unfinished run; analysing its {} completed frames\n", a.run,
                reader.frame_count());
+  require_positions(reader, "fabric");
   FabricOptions fo;
   fo.network = o.network;
   fo.regions = o.regions;

@@ -18,6 +18,7 @@
 #include "apps/report_options.hpp"
 #include "apps/report_page.hpp"
 #include "apps/report_replay.hpp"
+#include "apps/run_file_needs.hpp"
 #include "sim/errors.hpp"
 #include "sim/run_reader.hpp"
 
@@ -51,10 +52,8 @@ void run_report(const ReportArgs& a) {
   if (!reader.complete())
     fmt::print(stderr, "chainscope: note: {} is from an unfinished run; reporting its {} completed frames\n", a.run,
                reader.frame_count());
-  if (!reader.stored_output().frames || !reader.stored_output().contacts)
-    throw sim::InputError(fmt::format("{}: the run was written without frame positions or contacts "
-                                      "(output.frames / output.contacts = false); the report needs both",
-                                      a.run));
+  require_positions(reader, "report");
+  require_contacts(reader, "report");
   if (reader.frame_count() == 0) throw sim::InputError(fmt::format("{} has no frames to report", a.run));
   const std::filesystem::path dir = a.out_dir;
   for (const char* f : {"report.html", "network.png", "drag/drag.csv", "fabric/fabric.csv", "chains/chains.csv"})

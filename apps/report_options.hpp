@@ -1,4 +1,4 @@
-// Options shared by the analysis reports (issue 3, point 7) and their command-line form:
+// Options shared by the analysis reports (docs/cli.md, sections 5-8) and their command-line form:
 //   --stride N          analyse every N-th frame (frame index a multiple of N)
 //   --window T0:T1      time window of the averages, s (either side may be empty: open)
 //   --regions NxM       region grid, N columns by M rows (default 3x3)
@@ -52,7 +52,8 @@ enum AnalysisFlagSet : unsigned {
 };
 void add_analysis_flags(CLI::App& command, AnalysisFlags& flags, unsigned which = kFlagAll);
 
-// Throws InputError if `output` is the same file as `input` (a report never overwrites its run file).
+// Throws InputError if `output` is the same file as `input` (a report never overwrites its
+// run file) or is not a regular file (apps/output_file_check.hpp).
 void check_not_input(const std::filesystem::path& output, const std::filesystem::path& input);
 // Creates DIR/sub and returns it; InputError if that is not possible.
 std::filesystem::path make_report_folder(const std::filesystem::path& dir, std::string_view sub);

@@ -1,8 +1,8 @@
-// HDF5 run writer (SPEC 4): an EventSink that stores the stream. The file is written to
-// `<path>.part` and renamed to `<path>` by finish(); a run that is killed or fails leaves
-// `<path>.part`, readable up to its last completed frame (HDF5 SWMR write mode, flushed
-// after every frame), and never touches an existing `<path>`. A finished run also gets
-// its XDMF file `<path without extension>.xmf`, which ParaView opens.
+// HDF5 run writer (docs/run_file.md): an EventSink that stores the stream. The file is
+// written to `<path>.part` and renamed to `<path>` by finish(); a run that is killed or
+// fails leaves `<path>.part`, readable up to its last completed frame (HDF5 SWMR write
+// mode, flushed after every frame), and never touches an existing `<path>`. A finished run
+// also gets its XDMF file `<path without extension>.xmf`, which ParaView opens.
 #pragma once
 #include <cstdint>
 #include <filesystem>
@@ -29,7 +29,10 @@ struct RunWriterOptions {
 
 class RunWriter final : public EventSink {
  public:
-  // Throws InputError if the folder of `path` does not exist or `<path>.part` cannot be created.
+  // Creates and locks `<path>.part` (sim/part_lock.hpp). Throws InputError if the name is
+  // empty, its folder does not exist, `<path>` or `<path>.part` is not a regular file,
+  // another writer holds `<path>.part`, a run that did not finish left it, or it cannot be
+  // created. A writer destroyed before on_start() removes the `.part` it created.
   RunWriter(std::filesystem::path path, RunWriterOptions options = {});
   ~RunWriter() override;
   RunWriter(const RunWriter&) = delete;

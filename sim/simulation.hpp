@@ -1,7 +1,8 @@
-// A whole run (SPEC 2.6, 4, 8): builds the grains (grain file, or packing + relaxation with
-// the intruder at rest), then steps from time 0 to the end, publishing frames, drag samples
-// and contact events to an EventSink on their schedule, and stops with RuntimeFailure on
-// numerical blow-up (frames already delivered stay valid).
+// A whole run (docs/scene.md, section 5; docs/run_file.md; docs/cli.md, section 2): builds
+// the grains (grain file, or packing + relaxation with the intruder at rest), then steps
+// from time 0 to the end, publishing frames, drag samples and contact events to an
+// EventSink on their schedule, and stops with RuntimeFailure on numerical blow-up (frames
+// already delivered stay valid).
 #pragma once
 #include <chrono>
 #include <functional>
@@ -72,7 +73,12 @@ class Simulation {
   int threads() const { return threads_; }
 
  private:
-  [[noreturn]] void fail_blow_up() const;
+  // The run's steps, the relaxation's (`packed` scenes) and those between records, from
+  // dt; InputError when the run or the relaxation is too long to count (sim/step_count.hpp).
+  void plan_steps(bool packed);
+  // InputError naming grains.packing_fraction if the packing cannot start a run.
+  void check_packing(const std::vector<GrainInit>& grains) const;
+  [[noreturn]] void fail_blow_up();
 
   Scene scene_;
   std::string scene_toml_;
@@ -80,6 +86,7 @@ class Simulation {
   double dt_ = 0.0;
   double rayleigh_time_ = 0.0;
   std::int64_t total_steps_ = 0;
+  std::int64_t relax_steps_ = 0;
   std::int64_t frame_every_ = 1, drag_every_ = 1;
   std::unique_ptr<World> world_;
   RunInfo info_;

@@ -1,6 +1,7 @@
-// Time step from the Rayleigh time (SPEC 2.4): t_R = pi r sqrt(rho / G) / (0.163 nu + 0.8766),
-// the time a Rayleigh wave takes to cross a grain; "auto" takes a safety factor of the
-// smallest t_R of the grains (LIGGGHTS and EDEM use the same estimate).
+// Time step from the Rayleigh time (docs/physics.md, section 7):
+// t_R = pi r sqrt(rho / G) / (0.163 nu + 0.8766), the time a Rayleigh wave takes to cross a
+// grain; "auto" takes a safety factor of the smallest t_R of the grains (LIGGGHTS and EDEM
+// use the same estimate).
 #pragma once
 #include <cmath>
 #include <optional>
@@ -9,6 +10,13 @@
 #include "sim/scene.hpp"
 
 namespace chainscope::sim {
+
+// Above this fraction of the smallest Rayleigh time a step resolves contacts poorly: the
+// restitution of a head-on grain-grain collision (e = 0.3) is off by 2 % at 1 cm/s and
+// 3.4 % at 10 cm/s at 0.2 t_R, growing about linearly to 5 and 9 % at 0.5 t_R
+// (docs/physics.md, section 7). `simulate` warns above it; "auto" (run.dt_safety = 0.1)
+// stays below it.
+inline constexpr double kDtWarnFraction = 0.2;
 
 inline double rayleigh_time(double radius, const Material& m) {
   return M_PI * radius * std::sqrt(m.density / m.shear_modulus()) / (0.163 * m.poisson_ratio + 0.8766);

@@ -4,7 +4,8 @@ include(GoogleTest)
 # python3 on the PATH), for the tests that run the documentation's recipes.
 find_program(CHAINSCOPE_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 find_program(CHAINSCOPE_PYTHON3 NAMES python3)
-# One test executable per module; every *.cpp in tests/<module>/ is part of it.
+# One test executable per module: tests/<module>/ tests <module>/, and every *.cpp in it is
+# part of test_<module>. Helpers and fixtures shared by several modules are in tests/common/.
 foreach(module sim graph tracking apps)
   file(GLOB _tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
   if(_tests)

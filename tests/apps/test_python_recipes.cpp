@@ -30,7 +30,7 @@ TEST_F(PythonRecipes, EveryRecipeRunsAndEveryCsvIsCovered) {
   std::ofstream(dir_ / "sweep.toml") << "scene = \"scene.toml\"\nseeds = 2\n";
   ASSERT_EQ(run(words({chainscope_binary(), "sweep sweep.toml -o sweep"})).exit_code, 0);
   fs::create_directories(dir_ / "bench" / "results");
-  for (const char* f : {"vm.csv", "vm-ensemble-default-seeds-13-summary.csv"})
+  for (const char* f : {"cpp-2core.csv", "cpp-2core-ensemble-default-seeds-13-summary.csv"})
     fs::copy_file(fs::path(CHAINSCOPE_SOURCE_DIR) / "bench" / "results" / f, dir_ / "bench" / "results" / f);
 
   const fs::path page = fs::path(CHAINSCOPE_SOURCE_DIR) / "docs" / "python.md";

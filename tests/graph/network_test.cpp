@@ -5,7 +5,7 @@
 
 #include <vector>
 
-#include "frame_builder.hpp"
+#include "common/frame_builder.hpp"
 #include "graph/contact_graph.hpp"
 #include "graph/network.hpp"
 

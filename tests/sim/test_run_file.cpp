@@ -1,5 +1,5 @@
-// The HDF5 run file (SPEC 4): round trip through RunWriter and RunReader, the `.part`
-// rename, replay order, bad files, and a writer killed with SIGKILL.
+// The HDF5 run file (docs/run_file.md): round trip through RunWriter and RunReader, the
+// `.part` rename, replay order, bad files, and a writer killed with SIGKILL.
 #include <gtest/gtest.h>
 
 #include <signal.h>
@@ -167,6 +167,28 @@ void feed(EventSink& sink, const RunData& run, std::size_t frames_to_send, bool 
   sink.on_finish();
 }
 
+// Sends what feed(sink, run, sent, false) did not: the remaining frames, events and drag
+// samples, then on_finish.
+void feed_rest(EventSink& sink, const RunData& run, std::size_t sent) {
+  std::size_t ie = 0, id = 0;
+  const auto until = [&](std::int64_t step) {
+    for (; ie < run.events.size() && run.events[ie].step <= step; ++ie) {
+      const ContactEvent& e = run.events[ie];
+      if (e.kind == ContactEventKind::kMade) sink.on(ContactMade{e}); else sink.on(ContactBroken{e});
+    }
+    for (; id < run.drag.size() && std::llround(run.drag[id].time / kDt) <= step; ++id) sink.on(DragSampled{run.drag[id]});
+  };
+  const std::int64_t done = sent > 0 ? run.frames[sent - 1].step : -1;
+  while (ie < run.events.size() && run.events[ie].step <= done) ++ie;
+  while (id < run.drag.size() && std::llround(run.drag[id].time / kDt) <= done) ++id;
+  for (std::size_t f = sent; f < run.frames.size(); ++f) {
+    until(run.frames[f].step);
+    sink.on(FrameReady{run.frames[f]});
+  }
+  until(std::numeric_limits<std::int64_t>::max());
+  sink.on_finish();
+}
+
 void write_run(const fs::path& path, const RunData& run, RunWriterOptions options = {}) {
   RunWriter writer(path, options);
   feed(writer, run, run.frames.size(), true);
@@ -296,7 +318,7 @@ TEST_F(RunFileTest, RoundTripKeepsEveryField) {
   EXPECT_THROW(reader.read_frame(6), std::out_of_range);
 }
 
-TEST_F(RunFileTest, LayoutMatchesSpec) {
+TEST_F(RunFileTest, LayoutMatchesTheDocumentedOne) {
   const fs::path path = dir_ / "run.h5";
   write_run(path, make_run(3));
   const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
@@ -329,7 +351,7 @@ TEST_F(RunFileTest, LayoutMatchesSpec) {
     H5Tclose(t);
     H5Dclose(ds);
   }
-  // Signedness where SPEC 4 fixes it.
+  // Signedness where docs/run_file.md, section 1, fixes it.
   for (auto [name, sign] : {std::pair{"/contacts/body_a", H5T_SGN_NONE}, std::pair{"/contacts/body_b", H5T_SGN_2},
                             std::pair{"/bodies/kind", H5T_SGN_NONE}, std::pair{"/frames/step", H5T_SGN_2}}) {
     const hid_t ds = H5Dopen2(f, name, H5P_DEFAULT);
@@ -667,4 +689,42 @@ TEST_F(RunFileTest, KilledWriterLeavesKFramesReadable) {
   Recorder rec;
   reader.replay(rec);
   EXPECT_EQ(rec.frame_steps.size(), kFrames);
+}
+
+// One writer per run file (sim/part_lock.hpp): a second writer of the same `.part` is
+// refused and the first one's file comes out whole.
+TEST_F(RunFileTest, SecondWriterOfTheSameFileIsRefused) {
+  const fs::path path = dir_ / "run.h5";
+  const RunData run = make_run(3);
+  {
+    RunWriter first(path);
+    feed(first, run, 2, false);
+    expect_input_error([&] { RunWriter second(path); }, dir_ / "run.h5.part", "another chainscope");
+    feed_rest(first, run, 2);
+  }
+  RunReader reader(path);
+  EXPECT_TRUE(reader.complete());
+  expect_run_eq(run, reader, 3);
+  EXPECT_EQ(reader.read_events().size(), run.events.size());
+  EXPECT_EQ(reader.read_drag().size(), run.drag.size());
+}
+
+// A `.part` that holds data was left by a run that did not finish: it is not overwritten.
+TEST_F(RunFileTest, PartLeftByAnUnfinishedRunIsNotOverwritten) {
+  const fs::path path = dir_ / "run.h5";
+  const fs::path part = dir_ / "run.h5.part";
+  { RunWriter killed(path); feed(killed, make_run(2), 2, false); }
+  ASSERT_TRUE(fs::exists(part));
+  const auto size = fs::file_size(part);
+  expect_input_error([&] { RunWriter again(path); }, part, "did not finish");
+  EXPECT_EQ(fs::file_size(part), size);
+  RunReader reader(part);
+  EXPECT_EQ(reader.frame_count(), 2u);
+}
+
+// A writer that never started (the run failed before its first event) leaves nothing.
+TEST_F(RunFileTest, WriterThatNeverStartedLeavesNoPart) {
+  { RunWriter unused(dir_ / "run.h5"); }
+  EXPECT_FALSE(fs::exists(dir_ / "run.h5.part"));
+  EXPECT_FALSE(fs::exists(dir_ / "run.h5"));
 }
