@@ -100,6 +100,72 @@ double estimated_run_cost(const sim::Scene& s) {
   return static_cast<double>(grains_of(s)) * (s.run.relax_time + duration) / dt;
 }
 
+namespace {
+
+// The base scene: a scene file, relative to the sweep file, or the base case.
+void read_base_scene(const toml::table& root, const fs::path& file, SweepPlan& plan) {
+  const toml::node* s = root.get("scene");
+  if (!s) {
+    plan.scene_origin = "the base case";
+    return;
+  }
+  if (!s->is_string())
+    throw sim::InputError(fmt::format("{}: `scene = {}`: give the scene file's name as a string", file.string(),
+                                      toml_text(*s)));
+  fs::path scene = s->value<std::string>().value();
+  if (scene.is_relative()) scene = file.parent_path() / scene;
+  plan.scene_toml = read_text(scene, fmt::format("{}: scene", file.string()));
+  plan.scene_origin = scene.string();
+  plan.scene_dir = fs::absolute(scene).parent_path();
+}
+
+// The cases: every pick of one value from each list, the first key slowest.
+std::vector<SweepCase> product_of(const std::vector<std::string>& keys, const std::vector<std::vector<std::string>>& lists,
+                                  const std::vector<std::string>& base) {
+  std::size_t count = 1;
+  for (const auto& l : lists) count *= l.size();
+  std::vector<SweepCase> cases;
+  for (std::size_t c = 0; c < count; ++c) {
+    SweepCase sc;
+    sc.overrides = base;
+    std::vector<std::size_t> pick(lists.size());
+    for (std::size_t k = lists.size(), rest = c; k-- > 0; rest /= lists[k].size()) pick[k] = rest % lists[k].size();
+    for (std::size_t k = 0; k < lists.size(); ++k) {
+      const std::string& value = lists[k][pick[k]];
+      sc.values.push_back(value);
+      sc.overrides.push_back(keys[k] + "=" + value);
+      sc.name += (k ? "__" : "") + keys[k] + "=" + folder_text(value);
+    }
+    if (sc.name.empty()) sc.name = "base";
+    cases.push_back(std::move(sc));
+  }
+  return cases;
+}
+
+// Every run of the cases: its folder, overrides and resolved scene, checked now, so that a
+// bad value fails before anything runs.
+void add_runs(SweepPlan& plan) {
+  for (std::size_t c = 0; c < plan.cases.size(); ++c)
+    for (int k = 0; k < plan.seeds; ++k) {
+      SweepRun r;
+      r.case_index = c;
+      r.seed = plan.first_seed + static_cast<std::uint64_t>(k);
+      r.folder = fs::path(plan.cases[c].name) / fmt::format("seed-{}", r.seed);
+      r.overrides = plan.cases[c].overrides;
+      r.overrides.push_back(fmt::format("grains.seed={}", r.seed));
+      try {
+        const sim::Scene scene = sim::load_scene_string(plan.scene_toml, plan.scene_origin, plan.scene_dir, r.overrides);
+        r.scene_toml = sim::scene_to_toml(scene);
+        r.cost = estimated_run_cost(scene);
+      } catch (const sim::InputError& e) {
+        throw sim::InputError(fmt::format("{}: case {}: {}", plan.file.string(), plan.cases[c].name, e.what()));
+      }
+      plan.runs.push_back(std::move(r));
+    }
+}
+
+}  // namespace
+
 SweepPlan load_sweep(const fs::path& file) {
   SweepPlan plan;
   plan.file = file;
@@ -116,19 +182,7 @@ SweepPlan load_sweep(const fs::path& file) {
       throw sim::InputError(fmt::format("{}: unknown key `{}`; a sweep file has scene, seeds, first_seed, threads, "
                                         "[set] and [vary]",
                                         file.string(), k.str()));
-  // The base scene: a scene file, relative to the sweep file, or the base case.
-  if (const toml::node* s = root.get("scene")) {
-    if (!s->is_string())
-      throw sim::InputError(fmt::format("{}: `scene = {}`: give the scene file's name as a string", file.string(),
-                                        toml_text(*s)));
-    fs::path scene = s->value<std::string>().value();
-    if (scene.is_relative()) scene = file.parent_path() / scene;
-    plan.scene_toml = read_text(scene, fmt::format("{}: scene", file.string()));
-    plan.scene_origin = scene.string();
-    plan.scene_dir = fs::absolute(scene).parent_path();
-  } else {
-    plan.scene_origin = "the base case";
-  }
+  read_base_scene(root, file, plan);
   plan.seeds = static_cast<int>(positive_integer(root, "seeds", 1, file));
   plan.first_seed = static_cast<std::uint64_t>(positive_integer(root, "first_seed", 1, file));
   plan.threads = static_cast<int>(positive_integer(root, "threads", 1, file));
@@ -159,45 +213,8 @@ SweepPlan load_sweep(const fs::path& file) {
     lists.emplace_back();
     for (const auto& item : *a) lists.back().push_back(toml_text(item));
   }
-  // The product of the lists, the first key slowest.
-  std::size_t cases = 1;
-  for (const auto& l : lists) cases *= l.size();
-  for (std::size_t c = 0; c < cases; ++c) {
-    SweepCase sc;
-    sc.overrides = base;
-    std::size_t rest = c;
-    std::vector<std::size_t> pick(lists.size());
-    for (std::size_t k = lists.size(); k-- > 0;) {
-      pick[k] = rest % lists[k].size();
-      rest /= lists[k].size();
-    }
-    for (std::size_t k = 0; k < lists.size(); ++k) {
-      const std::string& value = lists[k][pick[k]];
-      sc.values.push_back(value);
-      sc.overrides.push_back(plan.keys[k] + "=" + value);
-      sc.name += (k ? "__" : "") + plan.keys[k] + "=" + folder_text(value);
-    }
-    if (sc.name.empty()) sc.name = "base";
-    plan.cases.push_back(std::move(sc));
-  }
-  // Every run's scene, checked now: a bad value fails before anything runs.
-  for (std::size_t c = 0; c < plan.cases.size(); ++c)
-    for (int k = 0; k < plan.seeds; ++k) {
-      SweepRun r;
-      r.case_index = c;
-      r.seed = plan.first_seed + static_cast<std::uint64_t>(k);
-      r.folder = fs::path(plan.cases[c].name) / fmt::format("seed-{}", r.seed);
-      r.overrides = plan.cases[c].overrides;
-      r.overrides.push_back(fmt::format("grains.seed={}", r.seed));
-      try {
-        const sim::Scene scene = sim::load_scene_string(plan.scene_toml, plan.scene_origin, plan.scene_dir, r.overrides);
-        r.scene_toml = sim::scene_to_toml(scene);
-        r.cost = estimated_run_cost(scene);
-      } catch (const sim::InputError& e) {
-        throw sim::InputError(fmt::format("{}: case {}: {}", file.string(), plan.cases[c].name, e.what()));
-      }
-      plan.runs.push_back(std::move(r));
-    }
+  plan.cases = product_of(plan.keys, lists, base);
+  add_runs(plan);
   return plan;
 }
 

@@ -44,16 +44,6 @@ void attribute(fmt::memory_buffer& out, const char* name, const char* kind, cons
   fmt::format_to(std::back_inserter(out), R"(<Attribute Name="{}" AttributeType="{}" Center="{}">)", name, kind, center);
 }
 
-}  // namespace
-
-std::filesystem::path xdmf_path(const std::filesystem::path& run_file) {
-  std::filesystem::path p = run_file;
-  if (p.extension() == ".xmf") return p += ".xmf";  // never the run file itself
-  p.replace_extension(".xmf");
-  return p;
-}
-
-namespace {
 
 // Frame k of the bodies: points at the centres with the per-body fields.
 void bodies_grid(fmt::memory_buffer& out, const std::string& file, const XdmfRun& run, std::size_t k) {
@@ -111,6 +101,13 @@ void contacts_grid(fmt::memory_buffer& out, const std::string& file, const XdmfR
 }
 
 }  // namespace
+
+std::filesystem::path xdmf_path(const std::filesystem::path& run_file) {
+  std::filesystem::path p = run_file;
+  if (p.extension() == ".xmf") return p += ".xmf";  // never the run file itself
+  p.replace_extension(".xmf");
+  return p;
+}
 
 std::string xdmf_text(const XdmfRun& run) {
   const std::string file = xml_escaped(run.run_file_name);

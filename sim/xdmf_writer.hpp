@@ -1,6 +1,6 @@
 // The XDMF companion of a run file (docs/run_file.md, "ParaView (XDMF)"): RUN.xmf next to
 // RUN.h5, a small XML file that points into the run file, so that ParaView shows every
-// frame as a time step with no conversion. Each frame is a collection of two grids:
+// frame as a time step with no conversion. Two time series, one grid a frame each:
 //   bodies    points at the centres (topology /bodies/id), with radius, kind, velocity,
 //             angular_velocity and angle;
 //   contacts  one line per contact between the centres of its two bodies
