@@ -3,13 +3,13 @@
 // (tests/apps/paraview_check.py; docs/run_file.md, "ParaView (XDMF)").
 #include <gtest/gtest.h>
 
-#include "common/cli_test.hpp"
+#include "common/tool_test.hpp"
 
 namespace {
 
 using namespace chainscope::testing;
 
-class ParaView : public CliTest {};
+class ParaView : public ToolTest {};
 
 TEST_F(ParaView, ReadsTheXdmfOfARunAsH5pyReadsTheRunFile) {
   if (sanitized()) GTEST_SKIP() << "pvpython runs ParaView's own code, not chainscope's; the release suite runs this";

@@ -7,13 +7,13 @@
 #include <regex>
 #include <set>
 
-#include "common/cli_test.hpp"
+#include "common/tool_test.hpp"
 
 namespace {
 
 using namespace chainscope::testing;
 
-class PythonRecipes : public CliTest {};
+class PythonRecipes : public ToolTest {};
 
 TEST_F(PythonRecipes, EveryRecipeRunsAndEveryCsvIsCovered) {
   if (sanitized())

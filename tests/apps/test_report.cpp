@@ -6,7 +6,7 @@
 #include <fmt/core.h>
 
 #include "apps/csv_table.hpp"
-#include "common/cli_test.hpp"
+#include "common/tool_test.hpp"
 
 namespace {
 
@@ -18,7 +18,7 @@ double number(const CsvRow& row, const std::string& column) {
   return chainscope::apps::csv_number(row, column, "a report CSV", 0);
 }
 
-class Report : public CliTest {
+class Report : public ToolTest {
  protected:
   // Runs the tiny scene and reports it into DIR/rep; returns the page's text.
   std::string report_page() {

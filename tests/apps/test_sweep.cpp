@@ -14,7 +14,7 @@
 #include "apps/csv_table.hpp"
 #include "apps/run_metrics.hpp"
 #include "apps/sweep_plan.hpp"
-#include "common/cli_test.hpp"
+#include "common/tool_test.hpp"
 #include "sim/errors.hpp"
 
 namespace {
@@ -22,7 +22,7 @@ namespace {
 using namespace chainscope::testing;
 namespace apps = chainscope::apps;
 
-class Sweep : public CliTest {
+class Sweep : public ToolTest {
  protected:
   fs::path sweep_file(const std::string& text, const std::string& name = "sweep.toml") const {
     std::ofstream(dir_ / name) << text;

@@ -1,6 +1,7 @@
-// End-to-end tests of the command line and of the tools around it (ParaView, Python,
-// Chromium, mpirun): a fresh folder per test, shell commands run in it with their exit code
-// and output captured, the tiny scene they share, and the tools' lookup.
+// End-to-end tests of chainscope with the tools around it (ParaView, Python, Chromium,
+// mpirun): a fresh folder per test, any shell command run in it with its exit code and
+// output captured, the tiny scene they share, and the tools' lookup. (For chainscope alone,
+// common/cli_run.hpp.)
 #pragma once
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -13,6 +14,9 @@
 #include <sstream>
 #include <string>
 
+#include "common/run_chainscope.hpp"
+#include "common/slurp.hpp"
+
 namespace chainscope::testing {
 
 namespace fs = std::filesystem;
@@ -22,19 +26,10 @@ struct CommandResult {
   std::string out, err;
 };
 
-inline std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using chainscope::test::slurp;
 
-inline std::string in_quotes(const fs::path& p) {
-  std::string s(1, '\'');
-  s += p.string();
-  s += '\'';
-  return s;
-}
+// A path as one shell word.
+inline std::string in_quotes(const fs::path& p) { return chainscope::test::quoted(p); }
 
 // Words joined by spaces into one shell command (appended one by one: GCC 12 warns,
 // wrongly, of overlapping copies in "literal" + std::string).
@@ -83,7 +78,7 @@ duration = 0.4
 frame_interval = 0.02
 )";
 
-class CliTest : public ::testing::Test {
+class ToolTest : public ::testing::Test {
  protected:
   void SetUp() override {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
