@@ -12,12 +12,14 @@
 #include "apps/report_fabric.hpp"
 #include "demo_scene.hpp"
 #include "apps/progress_line.hpp"
+#include "apps/run_writer_options.hpp"
 #include "apps/stop_on_signals.hpp"
 #include "sim/errors.hpp"
 #include "sim/run_writer.hpp"
 #include "sim/scene_loader.hpp"
 #include "sim/simulation.hpp"
 #include "sim/time_step.hpp"
+#include "sim/xdmf_writer.hpp"
 
 namespace chainscope::apps {
 
@@ -104,6 +106,7 @@ void print_summary(const sim::RunSummary& s, const sim::RunInfo& info, const sim
   fmt::print("memory: {:.0f} bytes per grain (simulator state)\n",
              static_cast<double>(s.memory_bytes) / static_cast<double>(std::max<std::size_t>(1, s.grains)));
   fmt::print("run file: {}\n", out.string());
+  if (std::filesystem::exists(sim::xdmf_path(out))) fmt::print("ParaView: {}\n", sim::xdmf_path(out).string());
 }
 
 void run_simulate(const SimulateOptions& o) {
@@ -114,7 +117,7 @@ void run_simulate(const SimulateOptions& o) {
   const std::filesystem::path out = o.output;
   check_run_output(out, o.scene_file, scene);
   // Created (and locked) before any work, so a second writer or a bad name is refused at once.
-  sim::RunWriter writer(out, sim::RunWriterOptions{scene.output.frames, scene.output.contacts, scene.output.events});
+  sim::RunWriter writer(out, run_writer_options(scene));
 
   if (!o.analyze.empty() && !std::filesystem::is_directory(o.report_dir))
     throw sim::InputError(fmt::format("--report-dir {}: folder does not exist", o.report_dir));
