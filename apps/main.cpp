@@ -1,5 +1,6 @@
 // chainscope command line. Exceptions stop here and become exit codes:
-// 0 ok, 1 bad input (InputError, CLI parse errors), 2 run-time failure.
+// 0 ok, 1 bad input (InputError, CLI parse errors), 2 run-time failure, 128 + the signal
+// for a run stopped by SIGINT or SIGTERM (sim::Stopped).
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
 
@@ -7,9 +8,17 @@
 #include <exception>
 
 #include "apps/commands.hpp"
+#include "apps/work_queue.hpp"
 #include "sim/errors.hpp"
+#include "sim/hdf5_exit.hpp"
+#ifdef CHAINSCOPE_WITH_MPI
+#include "apps/mpi/mpi_work_queue.hpp"
+#endif
 
 int main(int argc, char** argv) {
+  chainscope::sim::leave_hdf5_files_alone_at_exit();
+  // Progress and summary lines reach a pipe or a log as they are printed.
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
   CLI::App app{"chainscope: DEM of a granular monolayer pushed by an intruder, and its force-chain analyses"};
   app.require_subcommand(1);
   app.set_version_flag("--version", CHAINSCOPE_VERSION);
@@ -21,6 +30,13 @@ int main(int argc, char** argv) {
   chainscope::apps::add_render_command(app);
   chainscope::apps::add_track_chains_command(app);
   chainscope::apps::add_bench_command(app);
+  chainscope::apps::add_report_command(app);
+  chainscope::apps::add_sweep_command(app);
+#ifdef CHAINSCOPE_WITH_MPI
+  // Started as a rank of a job: sweep and bench share their runs over MPI. MPI starts only
+  // when one of them asks for the queue, never for the other commands.
+  if (chainscope::apps::launched_by_mpi()) chainscope::apps::set_work_queue_factory(chainscope::apps::make_mpi_work_queue);
+#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -29,6 +45,9 @@ int main(int argc, char** argv) {
   } catch (const chainscope::sim::InputError& e) {
     fmt::print(stderr, "chainscope: error: {}\n", e.what());
     return 1;
+  } catch (const chainscope::sim::Stopped& e) {
+    fmt::print(stderr, "chainscope: {}\n", e.what());
+    return 128 + e.signal();
   } catch (const chainscope::sim::RuntimeFailure& e) {
     fmt::print(stderr, "chainscope: run failed: {}\n", e.what());
     return 2;

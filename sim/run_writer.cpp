@@ -15,17 +15,23 @@
 // events compressed, `complete = 1`; it replaces `<path>` only at the very end.
 #include "sim/run_writer.hpp"
 
+#include <fcntl.h>
 #include <fmt/core.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cerrno>
+#include <cstring>
 #include <ctime>
 #include <system_error>
 
+#include "sim/disk_reserve.hpp"
 #include "sim/errors.hpp"
 #include "sim/hdf5_handle.hpp"
 #include "sim/part_lock.hpp"
+#include "sim/xdmf_writer.hpp"
 
 namespace chainscope::sim {
 namespace {
@@ -40,6 +46,10 @@ constexpr hsize_t kRowChunk = 8192;
 // 2 % smaller than level 1 for 7 % more write time; 6 and 9 gain under 1 % more at 2-12x
 // the time (docs/run_file.md, section 4).
 constexpr unsigned kDeflateLevel = 4;
+// Disk space reserved beyond a frame's own bytes (sim/disk_reserve.hpp): HDF5's metadata of
+// a flush (chunk indices, object headers, the superblock), and the closing of a run that
+// stops, which also writes its stop_reason.
+constexpr std::uint64_t kMetadataReserve = 256 * 1024;
 
 std::string utc_now_iso8601() {
   const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
@@ -53,7 +63,7 @@ std::string utc_now_iso8601() {
 // The extendible datasets, in the order they are created.
 enum Series : std::size_t {
   kFrameTime, kFrameStep, kPosition, kVelocity, kAngle, kOmega, kOffset,
-  kContactA, kContactB, kNormalForce, kTangentialForce, kNormal, kPoint,
+  kContactA, kContactB, kNormalForce, kTangentialForce, kNormal, kPoint, kLine, kNetwork,
   kDragTime, kDragForce, kDragForceMax,
   kEventTime, kEventStep, kEventKind, kEventA, kEventB,
   kSeriesCount
@@ -101,6 +111,11 @@ constexpr std::array<SeriesSpec, kSeriesCount> kSpecs{{
      "tangential force, signed along t = (-n_y, n_x)"},
     {"contacts", "normal", f32, 2, kRowChunk, Filter::kFinalOnly, "1", "unit normal from a towards b [contact, (x, y)]"},
     {"contacts", "point", f32, 2, kRowChunk, Filter::kFinalOnly, "m", "contact point [contact, (x, y)]"},
+    {"contacts", "line", i32, 2, kRowChunk, Filter::kFinalOnly, "1",
+     "the contact as a line between body centres, for viewers: (body_a, body_b), or (body_a, body_a) for a "
+     "wall contact"},
+    {"contacts", "network", u8, 1, kRowChunk, Filter::kFinalOnly, "1",
+     "1 bearing, 2 dissipative (f_n above or not above the frame's mean f_n), 0 not classified"},
     {"drag", "time", f64, 1, kIndexChunk, Filter::kNone, "s", "end of the sample interval"},
     {"drag", "force", f64, 2, kIndexChunk, Filter::kNone, "N",
      "resultant of grain forces on the intruder, mean over the interval [sample, (x, y)]"},
@@ -160,6 +175,10 @@ class RunFile {
                   "disk radius; grains 0..N-1, then the intruder at index N");
       write_fixed(g, "mass", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, b.mass, "kg", "mass");
       write_fixed(g, "kind", H5T_STD_U8LE, H5T_NATIVE_UINT8, b.kind, "1", "0 grain, 1 intruder");
+      std::vector<std::uint32_t> id(b.size());
+      for (std::size_t i = 0; i < id.size(); ++i) id[i] = static_cast<std::uint32_t>(i);
+      write_fixed(g, "id", H5T_STD_U32LE, H5T_NATIVE_UINT32, id, "1",
+                  "0 .. B-1, the body index (the points of the XDMF view)");
     }
     {
       h5::Handle g = make_group("walls");
@@ -184,6 +203,9 @@ class RunFile {
     const std::int64_t zero = 0;
     append(kOffset, 1, H5T_NATIVE_INT64, &zero);
   }
+
+  // Why a run that did not finish stopped (root attribute stop_reason).
+  void set_stop_reason(const std::string& reason) { attr_string(file_, "stop_reason", reason); }
 
   void set_complete() {
     h5::Handle a = h5::attribute(H5Aopen(file_, "complete", H5P_DEFAULT));
@@ -385,9 +407,14 @@ struct RunWriter::Impl {
   std::unique_ptr<RunFile> file;
   bool started = false;
   bool finished = false;
+  // Nothing more may go into the `.part`: a write failed (HDF5 may have left part of a
+  // flush; the file stays as it is on disk), or the disk had no room for the next frame.
+  bool broken = false;
+  bool full = false;
   hsize_t bodies = 0;
   hsize_t frames = 0;
   hsize_t contacts = 0;
+  XdmfRun xdmf;  // frame times and contact offsets, for the XDMF file
 
   // Waiting for the next frame (or the end): written together so a flush never splits them.
   std::vector<DragSample> pending_drag;
@@ -400,6 +427,7 @@ struct RunWriter::Impl {
   std::vector<double> da, db, dc;
   std::vector<std::int64_t> i64;
   std::vector<std::uint8_t> u8;
+  std::vector<std::int32_t> line;
 
   void write_pending() {
     RunFile& f = *file;
@@ -486,6 +514,19 @@ struct RunWriter::Impl {
       f.append(kTangentialForce, m, H5T_NATIVE_FLOAT, fb.data());
       f.append(kNormal, m, H5T_NATIVE_FLOAT, fc.data());
       f.append(kPoint, m, H5T_NATIVE_FLOAT, fd.data());
+      line.resize(2 * m);
+      for (hsize_t i = 0; i < m; ++i) {
+        const ContactRecord& c = fr.contacts[i];
+        line[2 * i] = static_cast<std::int32_t>(c.body_a);
+        line[2 * i + 1] = c.body_b >= 0 ? c.body_b : static_cast<std::int32_t>(c.body_a);
+      }
+      f.append(kLine, m, H5T_NATIVE_INT32, line.data());
+      u8.assign(m, 0);
+      if (options.networks) options.networks(fr.contacts, u8);
+      if (u8.size() != m)
+        throw RuntimeFailure(fmt::format("writing run file '{}': frame {} has {} contacts but {} network values",
+                                         part.string(), frames, m, u8.size()));
+      f.append(kNetwork, m, H5T_NATIVE_UINT8, u8.data());
     }
     // The index datasets last: a reader counts a frame once time, step and offset all have it.
     const std::int64_t end = static_cast<std::int64_t>(contacts + m);
@@ -494,9 +535,43 @@ struct RunWriter::Impl {
     f.append(kFrameTime, 1, H5T_NATIVE_DOUBLE, &fr.time);
     contacts += m;
     frames += 1;
+    xdmf.times.push_back(fr.time);
+    xdmf.contact_offsets.push_back(end);
+  }
+
+  // Bytes that writing a frame and what waits for it may add to the `.part`, uncompressed,
+  // with the metadata of the flush.
+  std::uint64_t bytes_for(const Frame& fr) const {
+    const std::uint64_t state = options.frames ? 24 * bodies : 0;  // 2 + 2 floats and 2 floats a body
+    const std::uint64_t contacts = options.contacts ? 32 * fr.contacts.size() : 0;
+    return state + contacts + 25 * pending_events.size() + 32 * pending_drag.size() + 24 + kMetadataReserve;
+  }
+
+  // Reserves `bytes` of the open file `fd` after the end of the space that HDF5 has
+  // allocated in `h5file` (sim/disk_reserve.hpp); throws RuntimeFailure naming the file,
+  // the system's reason and then `what` the bytes are for when the disk cannot take them.
+  static void reserve(int fd, hid_t h5file, const std::filesystem::path& file, std::uint64_t bytes,
+                      const std::string& what) {
+    haddr_t eoa = 0;
+    if (fd < 0 || H5Fget_eoa(h5file, &eoa) < 0) return;
+    const int err = reserve_disk_space(fd, eoa, bytes);
+    if (err != 0)
+      throw RuntimeFailure(fmt::format("writing run file '{}': the disk cannot take the {} bytes ({}) of {}",
+                                       file.string(), bytes, std::strerror(err), what));
+  }
+
+  // After a run that did not finish: records why in the closed `.part`.
+  void write_stop_reason(const std::string& reason) {
+    h5::Handle fid = h5::file(H5Fopen(part.c_str(), H5F_ACC_RDWR, H5P_DEFAULT));
+    if (!fid.valid()) return;
+    RunFile f(part, std::move(fid));
+    f.set_stop_reason(reason);
+    f.close();
   }
 
   // Writes the final file next to `<path>` from the closed `.part` and returns its path.
+  // Its space (at most that of the `.part`) is reserved first, so a disk too full for it
+  // fails here and not halfway through HDF5's writes.
   std::filesystem::path write_final() {
     std::filesystem::path tmp = path;
     tmp += ".part.final";
@@ -508,6 +583,18 @@ struct RunWriter::Impl {
     if (!fid.valid())
       throw RuntimeFailure(fmt::format("finishing run file: cannot create '{}' ({})", tmp.string(),
                                        h5::error_stack_text()));
+    {
+      const int fd = ::open(tmp.c_str(), O_RDWR | O_CLOEXEC);
+      std::error_code ec;
+      const std::uint64_t size = std::filesystem::file_size(part, ec);
+      try {
+        reserve(fd, fid, tmp, size + kMetadataReserve, "the finished run file");
+      } catch (...) {
+        if (fd >= 0) ::close(fd);
+        throw;
+      }
+      if (fd >= 0) ::close(fd);
+    }
     RunFile dst(tmp, std::move(fid));
     dst.create_layout(info, options, true);
     copy_series(src, dst);
@@ -552,17 +639,38 @@ RunWriter::RunWriter(std::filesystem::path path, RunWriterOptions options) : imp
 
 RunWriter::~RunWriter() {
   if (!impl_ || !impl_->file) return;
-  // Not finished (an exception or a blow-up): keep what arrived after the last frame too,
-  // then close `<path>.part` properly. Never throws; the file stays as `.part`, unless the
-  // run never started: then it holds nothing and goes.
-  h5::QuietErrors quiet;
-  try {
-    if (impl_->started) impl_->write_pending();
-  } catch (...) {
+  // Not finished and not closed by close_unfinished(): the `.part` is closed all the same,
+  // or removed if the run never started (it holds nothing).
+  if (impl_->started) {
+    close_unfinished({});
+    return;
   }
+  h5::QuietErrors quiet;
   impl_->file->close();
   std::error_code ec;
-  if (!impl_->started) std::filesystem::remove(impl_->part, ec);
+  std::filesystem::remove(impl_->part, ec);
+}
+
+void RunWriter::close_unfinished(const std::string& reason) noexcept {
+  Impl& m = *impl_;
+  if (!m.file || !m.started || m.finished) return;
+  h5::QuietErrors quiet;
+  try {
+    if (!m.broken && !m.full) {
+      // What arrived after the last frame: events, drag samples.
+      m.write_pending();
+      m.file->flush();
+    }
+  } catch (...) {
+    m.broken = true;
+  }
+  const bool closed = m.file->close();
+  m.file.reset();
+  try {
+    if (closed && !m.broken && !reason.empty()) m.write_stop_reason(reason);
+  } catch (...) {
+  }
+  m.lock.release();
 }
 
 void RunWriter::on_start(const RunInfo& info) {
@@ -577,6 +685,7 @@ void RunWriter::on_start(const RunInfo& info) {
   m.info = info;
   if (m.info.created.empty()) m.info.created = utc_now_iso8601();
   m.bodies = b.size();
+  m.xdmf = XdmfRun{m.path.filename().string(), b.size(), {}, {0}};
   m.file->create_layout(m.info, m.options, false);
   m.started = true;
   m.file->check(H5Fstart_swmr_write(m.file->file()), "cannot enter SWMR write mode");
@@ -588,10 +697,26 @@ void RunWriter::on(const FrameReady& e) {
   Impl& m = *impl_;
   if (!m.started || m.finished)
     throw RuntimeFailure(fmt::format("run file '{}': a frame arrived outside on_start .. on_finish", m.part.string()));
+  if (m.broken || m.full)
+    throw RuntimeFailure(fmt::format("run file '{}': a frame arrived after writing had failed", m.part.string()));
+  try {
+    m.reserve(m.lock.fd(), m.file->file(), m.part, m.bytes_for(e.frame),
+              fmt::format("frame {}; the run stops here, and the file holds its frames 0 .. {}, readable "
+                          "(chainscope info {})",
+                          m.frames, m.frames - 1, m.part.string()));
+  } catch (...) {
+    m.full = true;
+    throw;
+  }
   h5::QuietErrors quiet;
-  m.write_pending();
-  m.write_frame(e.frame);
-  m.file->flush();
+  try {
+    m.write_pending();
+    m.write_frame(e.frame);
+    m.file->flush();
+  } catch (...) {
+    m.broken = true;
+    throw;
+  }
 }
 
 void RunWriter::on(const ContactMade& e) {
@@ -638,6 +763,13 @@ void RunWriter::on_finish() {
   if (done != m.part) std::filesystem::remove(m.part, ec);
   m.lock.release();
   m.finished = true;
+  // The XDMF file describes the frames' positions; without them there is nothing to show,
+  // and an XDMF file left by an earlier run of the same name would describe another file.
+  const std::filesystem::path xmf = xdmf_path(m.path);
+  if (m.options.frames && m.bodies > 0 && m.frames > 0)
+    write_xdmf(xmf, m.xdmf);
+  else
+    std::filesystem::remove(xmf, ec);
 }
 
 const std::filesystem::path& RunWriter::final_path() const { return impl_->path; }
