@@ -148,6 +148,7 @@ void run_simulate(const SimulateOptions& o) {
     throw;
   }
   progress.clear();
+  if (!writer.warning().empty()) fmt::print(stderr, "chainscope: warning: {}\n", writer.warning());
   print_summary(summary, simulation.info(), scene, out);
 }
 

@@ -415,6 +415,7 @@ struct RunWriter::Impl {
   hsize_t frames = 0;
   hsize_t contacts = 0;
   XdmfRun xdmf;  // frame times and contact offsets, for the XDMF file
+  std::string warning;  // the XDMF file could not be written
 
   // Waiting for the next frame (or the end): written together so a flush never splits them.
   std::vector<DragSample> pending_drag;
@@ -543,8 +544,8 @@ struct RunWriter::Impl {
   // with the metadata of the flush.
   std::uint64_t bytes_for(const Frame& fr) const {
     const std::uint64_t state = options.frames ? 24 * bodies : 0;  // 2 + 2 floats and 2 floats a body
-    const std::uint64_t contacts = options.contacts ? 32 * fr.contacts.size() : 0;
-    return state + contacts + 25 * pending_events.size() + 32 * pending_drag.size() + 24 + kMetadataReserve;
+    const std::uint64_t contact_bytes = options.contacts ? 32 * fr.contacts.size() : 0;
+    return state + contact_bytes + 25 * pending_events.size() + 32 * pending_drag.size() + 24 + kMetadataReserve;
   }
 
   // Reserves `bytes` of the open file `fd` after the end of the space that HDF5 has
@@ -584,16 +585,16 @@ struct RunWriter::Impl {
       throw RuntimeFailure(fmt::format("finishing run file: cannot create '{}' ({})", tmp.string(),
                                        h5::error_stack_text()));
     {
-      const int fd = ::open(tmp.c_str(), O_RDWR | O_CLOEXEC);
+      const int tmp_fd = ::open(tmp.c_str(), O_RDWR | O_CLOEXEC);
       std::error_code ec;
       const std::uint64_t size = std::filesystem::file_size(part, ec);
       try {
-        reserve(fd, fid, tmp, size + kMetadataReserve, "the finished run file");
+        reserve(tmp_fd, fid, tmp, size + kMetadataReserve, "the finished run file");
       } catch (...) {
-        if (fd >= 0) ::close(fd);
+        if (tmp_fd >= 0) ::close(tmp_fd);
         throw;
       }
-      if (fd >= 0) ::close(fd);
+      if (tmp_fd >= 0) ::close(tmp_fd);
     }
     RunFile dst(tmp, std::move(fid));
     dst.create_layout(info, options, true);
@@ -766,11 +767,19 @@ void RunWriter::on_finish() {
   // The XDMF file describes the frames' positions; without them there is nothing to show,
   // and an XDMF file left by an earlier run of the same name would describe another file.
   const std::filesystem::path xmf = xdmf_path(m.path);
-  if (m.options.frames && m.bodies > 0 && m.frames > 0)
-    write_xdmf(xmf, m.xdmf);
-  else
+  if (m.options.frames && m.bodies > 0 && m.frames > 0) {
+    try {
+      write_xdmf(xmf, m.xdmf);
+    } catch (const RuntimeFailure& e) {
+      std::filesystem::remove(xmf, ec);
+      m.warning = e.what();
+    }
+  } else {
     std::filesystem::remove(xmf, ec);
+  }
 }
+
+const std::string& RunWriter::warning() const { return impl_->warning; }
 
 const std::filesystem::path& RunWriter::final_path() const { return impl_->path; }
 

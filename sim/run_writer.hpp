@@ -45,8 +45,12 @@ class RunWriter final : public EventSink {
   void on(const ContactBroken& e) override;
   void on(const DragSampled& e) override;
   // Flushes, closes and renames `<path>.part` to `<path>`, then writes the XDMF file
-  // beside it (sim/xdmf_writer.hpp) if frames were stored.
+  // beside it (sim/xdmf_writer.hpp) if frames were stored. The run file is the result: an
+  // XDMF file that cannot be written (e.g. a full disk) is left out and reported by
+  // warning(), not thrown.
   void on_finish() override;
+  // Why the finished run has no XDMF file beside it; empty when it has one or needs none.
+  const std::string& warning() const;
   // For a run that stops before on_finish (a failure, a signal): writes what arrived after
   // the last frame, closes `<path>.part` so that any HDF5 reader opens it, and records
   // `reason` in its root attribute stop_reason (docs/run_file.md). After a failed write or

@@ -39,7 +39,7 @@ class DamagedRun : public CliTest {
 
 TEST_F(DamagedRun, BodyIndexOutOfRangeIsRefusedByEveryCommand) {
   const std::string run_file = write("run.h5", [](Frame& f) { f.contacts[0].body_a = 4000000000u; });
-  for (const std::string command : {"render " + run_file + " --time 1e-4 -o " + path("net.png"),
+  for (const std::string& command : {"render " + run_file + " --time 1e-4 -o " + path("net.png"),
                                     "drag " + run_file + " --no-figures -o " + path("r"),
                                     "fabric " + run_file + " --no-figures -o " + path("r"),
                                     "track-chains " + run_file + " --no-figures -o " + path("r")}) {
