@@ -79,7 +79,7 @@ struct Scene {
     double threshold_speed = 5e-4;  // v', m/s
     double gravity = 9.81;          // g, m/s^2
     double scale = 1.0;             // multiplies the three coefficients; 0 turns basal friction off
-    BasalRule rule = BasalRule::kCoulomb;
+    BasalRule rule = BasalRule::kCreep;  // the default by measurement (docs/validation.md, section 1)
     double creep_time = 3.2e-6;     // s, "creep": a grain below v' moves at (F_c + F_b) creep_time / m
   } basal;
 

@@ -1,4 +1,4 @@
-// Basal friction (docs/physics.md, section 6): sliding to rest, static hold, breaking loose.
+// Basal friction under "coulomb" (docs/physics.md, sections 6.1 and 6.4): sliding to rest, static hold, breaking loose.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -35,6 +35,7 @@ TEST_P(SlidingToRest, StopsAfterTheKinematicDistance) {
   const double dt = GetParam();
   sim::Scene s = isolated_scene(0.2);
   s.basal.scale = 1.0;
+  s.basal.rule = sim::BasalRule::kCoulomb;  // the rule of docs/physics.md, section 6.1
   const double v0 = 0.05, r = 0.002;
   sim::World w(s, {{-0.08, 0.0, r, v0, 0.0}}, dt);
   w.initialize();
@@ -54,6 +55,7 @@ INSTANTIATE_TEST_SUITE_P(TimeSteps, SlidingToRest, ::testing::Values(3.2e-6, 1.2
 TEST(BasalFriction, HeldGrainDoesNotMoveAtAll) {
   sim::Scene s = isolated_scene();
   s.basal.scale = 1.0;
+  s.basal.rule = sim::BasalRule::kCoulomb;  // the rule of docs/physics.md, section 6.1
   const double r = 0.002;
   const double x0 = -0.05 + r - 5e-7;  // 0.5 um overlap: about 1.2e-4 N < mu_s m g = 3.5e-4 N
   const double y0 = 0.0123;
@@ -73,6 +75,7 @@ TEST(BasalFriction, HeldGrainDoesNotMoveAtAll) {
 TEST(BasalFriction, GrainLoadedAboveStaticLimitBreaksLoose) {
   sim::Scene s = isolated_scene();
   s.basal.scale = 1.0;
+  s.basal.rule = sim::BasalRule::kCoulomb;  // the rule of docs/physics.md, section 6.1
   const double r = 0.002;
   const double x0 = -0.05 + r - 3e-6;  // about 1.7e-3 N > mu_s m g
   sim::World w(s, {{x0, 0.0, r}}, 3.2e-6);

@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include <toml++/toml.h>
+
 #include "sim/errors.hpp"
 #include "sim/scene_loader.hpp"
 
@@ -566,6 +568,8 @@ TEST(SceneFiles, EveryShippedSceneValidatesAndSweepsSetTheValueInTheirName) {
     SCOPED_TRACE(entry.path().string());
     Scene s;
     ASSERT_NO_THROW(s = load_scene_file(entry.path()));
+    // Every shipped scene says which basal rule it uses (docs/validation.md, section 1).
+    EXPECT_TRUE(toml::parse_file(entry.path().string())["basal"]["rule"].is_string()) << name << " names no basal.rule";
     std::smatch m;
     if (folder == "sweep_speed") {
       ASSERT_TRUE(std::regex_match(name, m, speed)) << name;

@@ -22,6 +22,9 @@ using sim::World;
 Scene sleep_scene(bool sleep, bool exact) {
   Scene s = testing::isolated_scene(0.08);
   s.basal.scale = 1.0;
+  // Sleeping as docs/performance.md, section 1.1, states it: a still grain is held by the
+  // "coulomb" rule (under "stop" and "creep" only grains without contact force sleep).
+  s.basal.rule = sim::BasalRule::kCoulomb;
   s.speed.sleep = sleep;
   if (exact) s.speed.sleep_speed = 0.0;
   s.speed.sleep_delay = 2e-4;
