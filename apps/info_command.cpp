@@ -72,12 +72,16 @@ void run_info(const InfoOptions& o) {
   row("file", fmt::format("{} ({})", path.string(), ec ? std::string("size unknown") : human_bytes(size)));
   row("format", fmt::format("chainscope-run version 1, written by chainscope {}", info.chainscope_version));
   row("created", info.created);
+  // A run that stopped (a failure, a signal, a full disk) says why in stop_reason; a
+  // killed one, or one still going, has none (docs/run_file.md).
+  const std::string why = reader.stop_reason().empty()
+                              ? std::string("the run is still going, or was killed")
+                              : fmt::format("stopped: {}", reader.stop_reason());
   row("status", reader.complete()
                     ? std::string("complete")
-                    : frames == 0 ? std::string("incomplete: no frame was completed (the run is still going, or was killed or failed)")
-                                  : fmt::format("incomplete: readable up to frame {} ({} frames, counted from 0; "
-                                                "the run is still going, or was killed or failed)",
-                                                frames - 1, frames));
+                    : frames == 0 ? fmt::format("incomplete: no frame was completed ({})", why)
+                                  : fmt::format("incomplete: readable up to frame {} ({} frames, counted from 0; {})",
+                                                frames - 1, frames, why));
   row("grains", grain_summary(info.bodies));
   const std::int64_t intruder = info.bodies.intruder_index();
   if (intruder >= 0) {

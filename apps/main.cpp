@@ -6,6 +6,8 @@
 
 #include <cstdio>
 #include <exception>
+#include <string>
+#include <utility>
 
 #include "apps/commands.hpp"
 #include "apps/work_queue.hpp"
@@ -37,6 +39,21 @@ int main(int argc, char** argv) {
   // when one of them asks for the queue, never for the other commands.
   if (chainscope::apps::launched_by_mpi()) chainscope::apps::set_work_queue_factory(chainscope::apps::make_mpi_work_queue);
 #endif
+  // A first word that is no command gets its own message (CLI11 would say a subcommand is
+  // required, as if none had been given).
+  if (argc > 1 && argv[1][0] != '-') {
+    std::string names;
+    bool known = false;
+    for (const CLI::App* sub : std::as_const(app).get_subcommands([](const CLI::App*) { return true; })) {
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+      known = known || sub->check_name(argv[1]);
+    }
+    if (!known) {
+      fmt::print(stderr, "chainscope: error: unknown command '{}'; the commands are {} (chainscope --help)\n", argv[1],
+                 names);
+      return 1;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -42,6 +42,12 @@ void run_render(const RenderArgs& a) {
   require_positions(reader, "render");
   const auto times = reader.frame_times();
   if (times.empty()) throw sim::InputError(fmt::format("{} has no frames to draw", a.run));
+  // Within half a frame interval of the first or last frame, the nearest frame is meant;
+  // further out, no frame shows that moment.
+  const double half = times.size() > 1 ? 0.5 * (times.back() - times.front()) / static_cast<double>(times.size() - 1) : 0.0;
+  if (a.time < times.front() - half || a.time > times.back() + half)
+    throw sim::InputError(fmt::format("--time {:.6g}: no frame of {} is near it; its {} frames span t = {:.6g} .. {:.6g} s",
+                                      a.time, a.run, times.size(), times.front(), times.back()));
   std::size_t best = 0;
   for (std::size_t k = 1; k < times.size(); ++k)
     if (std::fabs(times[k] - a.time) < std::fabs(times[best] - a.time)) best = k;

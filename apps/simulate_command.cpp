@@ -1,5 +1,6 @@
 // chainscope simulate [SCENE.toml] [-o run.h5] [--set KEY=VALUE]... [--threads N]
 #include <fmt/core.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -30,6 +31,7 @@ struct SimulateOptions {
   std::string output = "run.h5";
   std::vector<std::string> overrides;
   int threads = -1;
+  bool threads_given = false;  // --threads on the command line
   std::vector<std::string> analyze;  // in-situ analyses: fabric, drag, chains
   std::string report_dir = ".";
 };
@@ -61,6 +63,16 @@ void check_run_output(const std::filesystem::path& out, const std::string& scene
     check_output_file("-o", std::filesystem::path(out.string() + suffix), inputs);
 }
 
+// A team larger than the cores waits on its slowest thread at every barrier of a step
+// (docs/performance.md, section 5.1), so --threads stops at the processors there are.
+void check_thread_count(int threads) {
+  const int processors = omp_get_num_procs();
+  if (threads < 0 || threads > processors)
+    throw sim::InputError(fmt::format("--threads {}: allowed 0 (OMP_NUM_THREADS if set, else every processor) to {}, the "
+                                      "processors of this machine",
+                                      threads, processors));
+}
+
 // Above kDtWarnFraction of the smallest Rayleigh time contacts are resolved poorly
 // (docs/physics.md, section 7): the run goes on, with a warning.
 void warn_long_time_step(double dt, double rayleigh_time) {
@@ -70,6 +82,29 @@ void warn_long_time_step(double dt, double rayleigh_time) {
              "{} t_R contacts are resolved poorly (a grain-grain rebound is off by 5 to 9 % at 0.5 t_R, docs/physics.md, "
              "section 7): run.dt <= {:.2g} s keeps within it\n",
              dt, dt / rayleigh_time, rayleigh_time, sim::kDtWarnFraction, sim::kDtWarnFraction * rayleigh_time);
+}
+
+// Past this a run file is worth a warning before the run (docs/cli.md, section 2).
+constexpr double kLargeRunFileBytes = 20e9;
+
+// A frame interval below the time step, or frames that will fill a disk, are warned about
+// before the run: the frames alone (positions, velocities, angles: 24 bytes a body) are a
+// lower bound of the run file's size.
+void warn_frame_output(const sim::Scene& scene, const sim::Simulation& simulation) {
+  if (!scene.output.frames) return;
+  const double dt = simulation.info().dt;
+  const auto frames = simulation.planned_frames();
+  const double bytes = 24.0 * static_cast<double>(frames) * static_cast<double>(simulation.info().bodies.size());
+  if (scene.run.frame_interval < dt)
+    fmt::print(stderr,
+               "chainscope: warning: run.frame_interval = {:.3g} s is shorter than the time step {:.3g} s: a frame "
+               "every step, {} frames\n",
+               scene.run.frame_interval, dt, frames);
+  if (bytes > kLargeRunFileBytes)
+    fmt::print(stderr,
+               "chainscope: warning: {} frames of {} bodies: the run file will take at least {:.0f} GB; a larger "
+               "run.frame_interval (now {:.3g} s) or output.contacts = false makes it smaller\n",
+               frames, simulation.info().bodies.size(), bytes / 1e9, scene.run.frame_interval);
 }
 
 // The lines that say what will run: the scene, the packing or grain file, the
@@ -90,6 +125,7 @@ void print_plan(const SimulateOptions& o, const sim::Scene& scene, const sim::Pr
   fmt::print("time step: {:.4g} s{} (smallest Rayleigh time {:.4g} s); {} steps, {} threads\n", info.dt,
              scene.run.dt ? "" : " (auto)", simulation.rayleigh_time(), simulation.total_steps(), simulation.threads());
   warn_long_time_step(info.dt, simulation.rayleigh_time());
+  warn_frame_output(scene, simulation);
 }
 
 void print_summary(const sim::RunSummary& s, const sim::RunInfo& info, const sim::Scene& scene,
@@ -113,7 +149,10 @@ void run_simulate(const SimulateOptions& o) {
   sim::Scene scene = o.scene_file.empty()
                          ? sim::load_scene_string(kDemoSceneToml, "built-in demo scene", {}, o.overrides)
                          : sim::load_scene_file(o.scene_file, o.overrides);
-  if (o.threads >= 0) scene.run.threads = o.threads;
+  if (o.threads_given) {
+    check_thread_count(o.threads);
+    scene.run.threads = o.threads;
+  }
   const std::filesystem::path out = o.output;
   check_run_output(out, o.scene_file, scene);
   // Created (and locked) before any work, so a second writer or a bad name is refused at once.
@@ -161,8 +200,10 @@ void add_simulate_command(CLI::App& app) {
   cmd->add_option("-o,--output", opts->output, "Run file to write (written as OUT.part, renamed when the run ends)")
       ->capture_default_str();
   cmd->add_option("--set", opts->overrides, "Override a scene key, e.g. --set basal.scale=0.1 (repeatable)");
-  cmd->add_option("--threads", opts->threads, "OpenMP threads (0: all cores; results do not depend on it)")
-      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--threads", opts->threads,
+                  "OpenMP threads, 0 to the processors of this machine (0: OMP_NUM_THREADS if set, else every "
+                  "processor; results do not depend on it)")
+      ->each([opts](const std::string&) { opts->threads_given = true; });
   cmd->add_option("--analyze", opts->analyze,
                   "Run analyses in-situ, comma-separated: fabric, drag, chains (same output as the offline commands)")
       ->delimiter(',');

@@ -59,7 +59,7 @@ class Pacer {
 
 Simulation::Simulation(const Scene& scene, std::string scene_toml, int threads, std::int64_t parallel_min)
     : scene_(scene), scene_toml_(std::move(scene_toml)), parallel_min_(parallel_min) {
-  threads_ = threads > 0 ? threads : omp_get_num_procs();
+  threads_ = threads > 0 ? threads : omp_get_max_threads();  // OMP_NUM_THREADS if set, else every processor
   if (!scene_.run.duration && !scene_.intruder.enabled)
     throw InputError("run.duration = \"travel\" needs an intruder (intruder.enabled = true); give run.duration in seconds");
   if (scene_.intruder.enabled) {

@@ -57,7 +57,7 @@ struct PrepareSummary {
 
 class Simulation {
  public:
-  // `threads` <= 0: all cores; `parallel_min`: see Threading (tests lower it to run the
+  // `threads` <= 0: OMP_NUM_THREADS if set, else every processor; `parallel_min`: see Threading (tests lower it to run the
   // parallel paths on small scenes). Throws InputError for scenes that cannot run.
   Simulation(const Scene& scene, std::string scene_toml, int threads,
              std::int64_t parallel_min = Threading{}.parallel_min);
@@ -80,6 +80,9 @@ class Simulation {
   World& world() { return *world_; }
   const Scene& scene() const { return scene_; }
   int threads() const { return threads_; }
+  // Frames the run will write: one every frame_interval (at least every step), the first
+  // at t = 0.
+  std::int64_t planned_frames() const { return total_steps_ / frame_every_ + 1; }
 
  private:
   // The run's steps, the relaxation's (`packed` scenes) and those between records, from

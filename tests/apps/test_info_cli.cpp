@@ -34,7 +34,9 @@ class InfoCli : public ::testing::Test {
 
   // A small run: 6 grains (4 small, 2 large) and the intruder, `frames` frames of 3 contacts,
   // a drag sample and two events per frame. Finished unless `finish` is false.
-  void write_run(const fs::path& path, int frames, bool finish) const {
+  // `stop_reason`: for a run that does not finish, closed as a failed or stopped run is
+  // (RunWriter::close_unfinished); empty: abandoned, as a killed run's writer is.
+  void write_run(const fs::path& path, int frames, bool finish, const std::string& stop_reason = "") const {
     RunInfo info;
     info.scene_toml = "[cell]\nwidth = 0.1\nheight = 0.1\n[intruder]\nstart = [-0.03, 0.0]\nend = [0.03, 0.0]\n";
     info.created = "2024-05-01T12:00:00Z";
@@ -74,6 +76,7 @@ class InfoCli : public ::testing::Test {
       writer.on(FrameReady{fr});
     }
     if (finish) writer.on_finish();
+    else if (!stop_reason.empty()) writer.close_unfinished(stop_reason);
   }
 
   fs::path dir_;
@@ -121,6 +124,18 @@ TEST_F(InfoCli, IncompleteFileSaysUpToWhichFrame) {
   const CliResult r = run("info " + quoted(fs::path(path.string() + ".part")));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("incomplete: readable up to frame 3"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("still going, or was killed)"), std::string::npos) << r.out;
+}
+
+TEST_F(InfoCli, StoppedRunSaysWhyUnlikeAKilledOne) {
+  const fs::path path = dir_ / "run.h5";
+  write_run(path, 4, false, "No space left on device");
+  const CliResult r = run("info " + quoted(fs::path(path.string() + ".part")));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("incomplete: readable up to frame 3 (4 frames, counted from 0; stopped: No space left on device)"),
+            std::string::npos)
+      << r.out;
+  EXPECT_EQ(r.out.find("killed"), std::string::npos) << r.out;
 }
 
 TEST_F(InfoCli, NoArgumentExitsOne) {
