@@ -17,7 +17,9 @@
 #include <sstream>
 #include <utility>
 
+#include "sim/closest_key.hpp"
 #include "sim/errors.hpp"
+#include "sim/toml_text.hpp"
 
 namespace chainscope::sim {
 namespace {
@@ -30,126 +32,6 @@ constexpr double kMaxPackingFraction = 0.84;
 // any subset of the fields, a new name must give all three.
 constexpr std::string_view kBuiltinMaterials[] = {"polyurethane", "steel", "glass"};
 constexpr std::string_view kMaterialKeys[] = {"youngs_modulus", "poisson_ratio", "density"};
-
-// ---------------------------------------------------------------------------------------
-// Formatting values: shortest text that reads back to the same double, in TOML syntax.
-
-std::string format_number(double v) {
-  if (std::isnan(v)) return "nan";
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  const double a = std::fabs(v);
-  std::string s;
-  if (a != 0 && (a >= 1e6 || a < 1e-3)) {
-    // Scientific with the fewest digits that round-trip, exponent without '+' or leading
-    // zeros: 4.14e6, 3.2e-6 (as people write them).
-    for (int digits = 0; digits <= 17; ++digits) {
-      s = fmt::format("{:.{}e}", v, digits);
-      if (std::strtod(s.c_str(), nullptr) == v) break;
-    }
-    const auto e = s.find('e');
-    std::string mantissa = s.substr(0, e);
-    std::string exponent = s.substr(e + 1);
-    const bool negative = exponent.front() == '-';
-    exponent.erase(0, exponent.find_first_not_of("+-0"));
-    if (exponent.empty()) exponent = "0";
-    return mantissa + "e" + (negative ? "-" : "") + exponent;
-  }
-  s = fmt::format("{}", v);  // shortest round-trip, fixed notation in this range
-  if (s.find_first_of(".e") == std::string::npos) s += ".0";  // keep it a TOML float
-  return s;
-}
-
-std::string quote(std::string_view text) {
-  std::string out = "\"";
-  for (const char c : text) {
-    switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      case '\r': out += "\\r"; break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
-          out += fmt::format("\\u{:04X}", static_cast<unsigned>(static_cast<unsigned char>(c)));
-        else
-          out += c;
-    }
-  }
-  return out + "\"";
-}
-
-bool is_bare_key(std::string_view key) {
-  return !key.empty() && std::all_of(key.begin(), key.end(), [](char c) {
-    return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
-  });
-}
-
-std::string toml_key(std::string_view key) { return is_bare_key(key) ? std::string(key) : quote(key); }
-
-std::string render(const toml::node& node) {
-  if (const auto* v = node.as_integer()) return fmt::format("{}", v->get());
-  if (const auto* v = node.as_floating_point()) return format_number(v->get());
-  if (const auto* v = node.as_string()) return quote(v->get());
-  if (const auto* v = node.as_boolean()) return v->get() ? "true" : "false";
-  if (const auto* arr = node.as_array()) {
-    std::string out = "[";
-    for (std::size_t i = 0; i < arr->size(); ++i) out += (i ? ", " : "") + render(*arr->get(i));
-    return out + "]";
-  }
-  if (const auto* tbl = node.as_table()) {
-    std::string out = "{";
-    bool first = true;
-    for (const auto& [k, v] : *tbl) {
-      out += fmt::format("{} {} = {}", first ? "" : ",", toml_key(k.str()), render(v));
-      first = false;
-    }
-    return out + (first ? "}" : " }");
-  }
-  std::ostringstream os;  // dates and times
-  node.visit([&](const auto& n) {
-    if constexpr (toml::is_date<decltype(n)> || toml::is_time<decltype(n)> || toml::is_date_time<decltype(n)>)
-      os << n;
-  });
-  return os.str();
-}
-
-std::string render_pair(double a, double b) { return fmt::format("[{}, {}]", format_number(a), format_number(b)); }
-
-std::string type_name(const toml::node& node) {
-  switch (node.type()) {
-    case toml::node_type::string: return "a string";
-    case toml::node_type::integer: return "an integer";
-    case toml::node_type::floating_point: return "a float";
-    case toml::node_type::boolean: return "a boolean";
-    case toml::node_type::array: return "an array";
-    case toml::node_type::table: return "a table";
-    default: return "a date/time";
-  }
-}
-
-std::string join(const std::vector<std::string>& items, std::string_view sep = ", ") {
-  std::string out;
-  for (const auto& item : items) out += (out.empty() ? "" : std::string(sep)) + item;
-  return out;
-}
-
-// ---------------------------------------------------------------------------------------
-// "Did you mean": optimal string alignment distance (a transposition costs one edit, so
-// "scael" is one edit from "scale").
-
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-  const std::size_t n = a.size(), m = b.size();
-  std::vector<std::vector<std::size_t>> d(n + 1, std::vector<std::size_t>(m + 1));
-  for (std::size_t i = 0; i <= n; ++i) d[i][0] = i;
-  for (std::size_t j = 0; j <= m; ++j) d[0][j] = j;
-  for (std::size_t i = 1; i <= n; ++i)
-    for (std::size_t j = 1; j <= m; ++j) {
-      const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
-      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
-      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
-    }
-  return d[n][m];
-}
 
 // Every section and its keys, in the order of docs/scene.md, section 2. Used for unknown-key
 // checks and suggestions.
@@ -196,32 +78,9 @@ std::vector<std::string> all_leaf_keys() {
   return out;
 }
 
-std::string leaf_of(std::string_view dotted) {
-  const auto dot = dotted.rfind('.');
-  return std::string(dot == std::string_view::npos ? dotted : dotted.substr(dot + 1));
-}
-
 // The closest known key to `key` (the unknown key's last part) in table `prefix`, or "".
 std::string suggest(std::string_view prefix, std::string_view key, const std::vector<std::string_view>& known) {
-  const auto full = [&](std::string_view k) { return prefix.empty() ? std::string(k) : fmt::format("{}.{}", prefix, k); };
-  const std::size_t threshold = std::max<std::size_t>(2, key.size() / 3);
-  std::string best;
-  std::size_t best_d = threshold + 1;
-  for (const auto k : known) {
-    const auto d = edit_distance(key, k);
-    if (d < best_d) best_d = d, best = full(k);
-  }
-  if (!best.empty()) return best;
-  // A key that belongs to another section ("speed" under [grains] -> intruder.speed).
-  for (const auto& k : all_leaf_keys()) {
-    const auto d = edit_distance(key, leaf_of(k));
-    if (d < best_d) best_d = d, best = k;
-  }
-  if (!best.empty()) return best;
-  // A shortened or lengthened name ("packing" -> packing_fraction).
-  for (const auto k : known)
-    if (k.starts_with(key) || key.starts_with(k)) return full(k);
-  return {};
+  return closest_key(prefix, key, known, all_leaf_keys());
 }
 
 // ---------------------------------------------------------------------------------------
@@ -669,7 +528,7 @@ Scene Loader::read(const toml::table& root, std::filesystem::path base_dir) cons
   const auto& in = scene.intruder;
   if (in.start == in.end)
     fail("intruder.end", node_at("intruder.end"), "is not allowed: it equals intruder.start, so the intruder would not move",
-         render_pair(in.end.x(), in.end.y()));
+         format_pair(in.end.x(), in.end.y()));
   if (in.enabled) {
     // The whole intruder must be inside the side walls at both ends of its path.
     const double r = 0.5 * in.diameter;
@@ -684,7 +543,7 @@ Scene Loader::read(const toml::table& root, std::filesystem::path base_dir) cons
            fmt::format("puts the intruder (diameter {} m) outside the {} x {} m cell centred at the origin: {} "
                        "(move intruder.start/end or enlarge the cell)",
                        format_number(in.diameter), format_number(scene.cell.width), format_number(scene.cell.height), limits),
-           render_pair(p.x(), p.y()));
+           format_pair(p.x(), p.y()));
     }
   }
 
@@ -767,8 +626,8 @@ std::string scene_to_toml(const Scene& s) {
   const auto& g = s.grains;
   out += "\n[grains]\n";
   line(out, kv("packing_fraction", num(g.packing_fraction)));
-  line(out, kv("diameters", render_pair(g.diameters[0], g.diameters[1])), "small, large");
-  line(out, kv("number_ratio", render_pair(g.number_ratio[0], g.number_ratio[1])), "N_small : N_large");
+  line(out, kv("diameters", format_pair(g.diameters[0], g.diameters[1])), "small, large");
+  line(out, kv("number_ratio", format_pair(g.number_ratio[0], g.number_ratio[1])), "N_small : N_large");
   line(out, kv("thickness", num(g.thickness)));
   line(out, kv("material", quote(g.material)));
   line(out, kv("seed", fmt::format("{}", g.seed)));
@@ -780,8 +639,8 @@ std::string scene_to_toml(const Scene& s) {
   line(out, kv("diameter", num(in.diameter)));
   line(out, kv("thickness", num(in.thickness)));
   line(out, kv("material", quote(in.material)));
-  line(out, kv("start", render_pair(in.start.x(), in.start.y())));
-  line(out, kv("end", render_pair(in.end.x(), in.end.y())));
+  line(out, kv("start", format_pair(in.start.x(), in.start.y())));
+  line(out, kv("end", format_pair(in.end.x(), in.end.y())));
   line(out, kv("speed", num(in.speed)), "V0, m/s");
 
   out += "\n[walls]\n";
