@@ -1,6 +1,6 @@
-// Scene file (TOML, docs/scene.md): parsing, validation and the inverse (resolved scene to
-// TOML). Every key has its reference default; unknown keys, wrong types and out-of-range
-// values throw InputError naming the key, the value and what is allowed.
+// Scene file (TOML, docs/scene.md): parsing and validation; the inverse (resolved scene to
+// TOML) is scene_to_toml.hpp. Every key has its reference default; unknown keys, wrong types
+// and out-of-range values throw InputError naming the key, the value and what is allowed.
 #pragma once
 #include <filesystem>
 #include <string>
@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "sim/scene.hpp"
+#include "sim/scene_to_toml.hpp"  // the inverse
 
 namespace chainscope::sim {
 
@@ -23,8 +24,5 @@ Scene load_scene_string(std::string_view toml_text, std::string_view origin,
 // grains.file as a path to open: relative names are taken from scene.base_dir (the scene
 // file's folder). Empty when the scene has no grain file.
 std::filesystem::path resolve_grain_file(const Scene& scene);
-
-// The resolved scene as TOML text; loading it back gives the same Scene.
-std::string scene_to_toml(const Scene& scene);
 
 }  // namespace chainscope::sim
