@@ -11,6 +11,7 @@
 #include "apps/commands.hpp"
 #include "demo_scene.hpp"
 #include "sim/errors.hpp"
+#include "sim/scene_key_table.hpp"
 #include "sim/scene_loader.hpp"
 #include "sim/simulation.hpp"
 
@@ -21,6 +22,7 @@ void add_scene_command(CLI::App& app) {
     std::string scene_file;
     std::vector<std::string> overrides;
     std::string pack;
+    bool keys_markdown = false;
   };
   auto opts = std::make_shared<Options>();
   auto* cmd = app.add_subcommand(
@@ -42,7 +44,14 @@ void add_scene_command(CLI::App& app) {
                   "Also pack and relax the scene's grains and write them as a grain file (x,y,r,vx,vy,omega), "
                   "e.g. to start other runs or other codes from the same packing")
       ->type_name("FILE.csv");
+  cmd->add_flag("--keys-markdown", opts->keys_markdown,
+                "Print the table of every scene key (type, default, allowed values, unit, meaning) as Markdown, "
+                "as in docs/scene.md, section 2, and exit");
   cmd->callback([opts] {
+    if (opts->keys_markdown) {
+      fmt::print("{}", sim::scene_key_table_markdown());
+      return;
+    }
     const sim::Scene scene =
         opts->scene_file.empty()
             ? sim::load_scene_string(kDemoSceneToml, "built-in demo scene", {}, opts->overrides)

@@ -1,6 +1,6 @@
 // The scene schema (docs/scene.md, section 2) drives everything: every key's default is in
-// the default Scene, every key round-trips through the printed scene and every number's
-// range is enforced with the range in the message.
+// the default Scene, every key round-trips through the printed scene, every number's range
+// is enforced with the range in the message, and the docs' key table is the generated one.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "sim/errors.hpp"
+#include "sim/scene_key_table.hpp"
 #include "sim/scene_loader.hpp"
 #include "sim/scene_schema.hpp"
 #include "sim/toml_text.hpp"
@@ -170,6 +171,22 @@ TEST_F(SceneSchema, EveryKeyHasHelpAndTheComment) {
     EXPECT_FALSE(key.help.empty()) << key.name();
     EXPECT_TRUE(find_scene_key(key.name()) == &key) << key.name() << " is in the table twice";
   }
+}
+
+// docs/scene.md, section 2, holds the table `chainscope scene --keys-markdown` prints.
+TEST_F(SceneSchema, DocsKeyTableIsTheGeneratedOne) {
+  std::ifstream in(fs::path(CHAINSCOPE_SOURCE_DIR) / "docs" / "scene.md");
+  ASSERT_TRUE(in) << "docs/scene.md";
+  std::string line, table;
+  bool inside = false;
+  while (std::getline(in, line)) {
+    if (line.starts_with("| name |")) inside = true;
+    if (inside && !line.starts_with("|")) break;
+    if (inside) table += line + "\n";
+  }
+  EXPECT_EQ(table, scene_key_table_markdown())
+      << "docs/scene.md, section 2, differs from the schema: replace its key table with the output of "
+         "`chainscope scene --keys-markdown`";
 }
 
 }  // namespace
