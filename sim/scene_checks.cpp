@@ -6,8 +6,10 @@
 #include <cmath>
 #include <filesystem>
 #include <system_error>
+#include <vector>
 
 #include "sim/scene_loader.hpp"
+#include "sim/scene_schema.hpp"
 #include "sim/toml_text.hpp"
 
 namespace chainscope::sim {
@@ -30,6 +32,14 @@ std::string intruder_outside(const Scene& scene, const Eigen::Vector2d& p) {
 }
 
 }  // namespace
+
+std::string material_problem(const Scene& scene, const std::string& name) {
+  if (scene.materials.count(name)) return {};
+  std::vector<std::string> defined;
+  for (const auto& [n, m] : scene.materials) defined.push_back(n);
+  return fmt::format("is not a defined material; defined: {} (define it in a [materials.{}] table with {})",
+                     join(defined), toml_key(name), join(table_children("materials.NAME")));
+}
 
 std::string grain_file_problem(const Scene& scene) {
   if (scene.grains.file.empty()) return {};

@@ -18,6 +18,7 @@
 
 #include "sim/closest_key.hpp"
 #include "sim/errors.hpp"
+#include "sim/scene_checks.hpp"
 #include "sim/scene_schema.hpp"
 #include "sim/toml_text.hpp"
 
@@ -223,14 +224,10 @@ Scene Loader::read(const toml::table& root, std::filesystem::path base_dir) cons
     const std::string name(key.name());
     fail(name, root.at_path(name).node(), problem, value_text(key, scene));
   };
-  std::vector<std::string> defined;
-  for (const auto& [name, m] : scene.materials) defined.push_back(name);
-  for (const auto& key : scene_keys()) {
-    const auto* k = std::get_if<MaterialName>(&key.kind);
-    if (!k || scene.materials.count(k->field.get(scene))) continue;
-    fail_at(key, fmt::format("is not a defined material; defined: {} (define it in a [materials.{}] table with {})",
-                             join(defined), toml_key(k->field.get(scene)), join(table_children("materials.NAME"))));
-  }
+  for (const auto& key : scene_keys())
+    if (const auto* k = std::get_if<MaterialName>(&key.kind))
+      if (const std::string problem = material_problem(scene, k->field.get(scene)); !problem.empty())
+        fail_at(key, problem);
   for (const auto& key : scene_keys())
     if (key.check.problem)
       if (const std::string problem = key.check.problem(scene); !problem.empty()) fail_at(key, problem);
