@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
 
+#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -21,6 +22,9 @@ int main(int argc, char** argv) {
   chainscope::sim::leave_hdf5_files_alone_at_exit();
   // Progress and summary lines reach a pipe or a log as they are printed.
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
+  // Under a file size limit (ulimit -f) a write past it fails with EFBIG, and the run stops
+  // cleanly like on a full disk (docs/run_file.md), instead of dying of SIGXFSZ.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"chainscope: DEM of a granular monolayer pushed by an intruder, and its force-chain analyses"};
   app.require_subcommand(1);
   app.set_version_flag("--version", CHAINSCOPE_VERSION);

@@ -178,6 +178,10 @@ void run_simulate(const SimulateOptions& o) {
   } catch (const sim::Stopped& e) {
     progress.clear();
     writer.close_unfinished(e.what());
+    // Stopped before the run began, the writer removes its empty `.part`.
+    std::error_code ec;
+    if (!std::filesystem::exists(writer.part_path(), ec))
+      throw sim::Stopped(e.signal(), fmt::format("{}; nothing was written", e.what()));
     throw sim::Stopped(e.signal(), fmt::format("{}; {} holds every frame up to then and opens with any HDF5 reader "
                                                "(chainscope info {})",
                                                e.what(), writer.part_path().string(), writer.part_path().string()));

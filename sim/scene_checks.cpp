@@ -46,6 +46,8 @@ std::string grain_file_problem(const Scene& scene) {
   const auto path = resolve_grain_file(scene);
   std::error_code ec;
   if (std::filesystem::is_regular_file(path, ec)) return {};
+  if (std::filesystem::is_directory(path, ec))
+    return fmt::format("is not allowed: `{}` is a folder, not a grain file (CSV \"x,y,r[,vx,vy,omega]\")", path.string());
   return fmt::format("is not allowed: no such file `{}` (a relative path is taken from the scene file's folder)",
                      path.string());
 }

@@ -192,6 +192,13 @@ void Loader::apply_override(toml::table& root, const std::string& text) {
     parsed = toml::parse("v = " + value, std::string_view(label));
     is_toml = parsed.size() == 1 && parsed.contains("v");
   } catch (const toml::parse_error&) {
+    // Digits that TOML refuses are a number too large for an integer, not a word.
+    const bool digits = !value.empty() && value.find_first_not_of("+-0123456789_") == std::string::npos &&
+                        value.find_first_of("0123456789") != std::string::npos;
+    if (digits)
+      throw InputError(fmt::format("{}: `{}` = {} is out of range: an integer lies in -9223372036854775808 .. "
+                                   "9223372036854775807",
+                                   label, key, value));
   }
 
   toml::table* table = &root;

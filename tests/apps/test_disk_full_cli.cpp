@@ -111,8 +111,9 @@ TEST_F(DiskFull, RunThatFitsButNotItsFinalFileEndsWithThePart) {
 // would cross it.
 TEST_F(DiskFull, FileSizeLimitStopsTheRunCleanly) {
   const std::string scene = busy_scene();
+  // SIGXFSZ keeps its default action (death) here: chainscope itself ignores it.
   chainscope::testing::ChildProcess child({"simulate", scene, "-o", path("run.h5")}, dir_ / "err.txt", [] {
-    std::signal(SIGXFSZ, SIG_IGN);
+    std::signal(SIGXFSZ, SIG_DFL);
     const rlimit limit{300 * 1024, 300 * 1024};
     ::setrlimit(RLIMIT_FSIZE, &limit);
   });

@@ -404,6 +404,14 @@ TEST(SceneLoaderErrors, SyntaxErrorGivesFileLineAndColumn) {
 
 TEST(SceneLoaderErrors, GrainFileMustExist) {
   expect_error("[grains]\nfile = \"no_such_grains.csv\"\n", {"grains.file", "\"no_such_grains.csv\"", "no such file"});
+  // A folder is named as one (the scene text's folder is the working folder: "." is one).
+  expect_error("[grains]\nfile = \".\"\n", {"grains.file", "is a folder, not a grain file"});
+}
+
+TEST(SceneOverrides, AnIntegerTooLargeForTomlIsOutOfRangeNotAString) {
+  expect_error("", {"grains.seed", "99999999999999999999 is out of range", "9223372036854775807"},
+               {"grains.seed=99999999999999999999"});
+  expect_error("", {"grains.seed", "wrong type", "got a string"}, {"grains.seed=seven"});
 }
 
 // --- overrides ---------------------------------------------------------------------------
