@@ -300,12 +300,11 @@ void ChainReport::on(const sim::DragSampled& e) { impl_->tracker.on(e); }
 void ChainReport::on_finish() {
   impl_->tracker.on_finish();
   // A failure to write the report must not stop other sinks (e.g. the run writer in-situ):
-  // it is printed and kept in totals().error.
+  // it is kept in totals().error, which the command reports once, as a run-time failure.
   try {
     impl_->write();
   } catch (const std::exception& e) {
     impl_->totals.error = e.what();
-    fmt::print(stderr, "chainscope: error: chain report: {}\n", e.what());
   }
 }
 const ChainReportTotals& ChainReport::totals() const { return impl_->totals; }

@@ -193,6 +193,11 @@ void run_simulate(const SimulateOptions& o) {
   progress.clear();
   if (!writer.warning().empty()) fmt::print(stderr, "chainscope: warning: {}\n", writer.warning());
   print_summary(summary, simulation.info(), scene, out);
+  // The run file is complete; an in-situ chain report that could not be written is the
+  // run's failure, as it is for track-chains.
+  for (const auto& sink : analyses)
+    if (const auto* chains = dynamic_cast<const ChainReport*>(sink.get()); chains && !chains->totals().error.empty())
+      throw sim::RuntimeFailure("chain report: " + chains->totals().error);
 }
 
 }  // namespace

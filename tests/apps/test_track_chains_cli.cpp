@@ -125,6 +125,24 @@ TEST_F(TrackChainsCli, InSituAndOfflineReportsAreIdentical) {
   }
 }
 
+// A report that cannot be written keeps its error for the command, which reports it once
+// as a run-time failure; the sink itself prints nothing.
+TEST_F(TrackChainsCli, UnwritableReportKeepsItsErrorAndPrintsNothing) {
+  test::SyntheticRun syn({.columns = 12, .rows = 12, .frames = 30});
+  apps::ChainReportOptions opt;
+  opt.print_summary = false;
+  opt.figures = false;
+  apps::ChainReport report(opt, dir_);
+  // The report's folder, made by the report, is replaced by a file before it writes.
+  fs::remove_all(dir_ / "chains");
+  std::ofstream(dir_ / "chains") << "a file where the report's folder was\n";
+  ::testing::internal::CaptureStderr();
+  syn.emit(report);
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  EXPECT_FALSE(report.totals().error.empty());
+  EXPECT_EQ(err, "");
+}
+
 // The stable columns of the report files (docs/chains.md, section 2), in order.
 TEST_F(TrackChainsCli, ReportFilesStartWithTheStableColumns) {
   test::SyntheticRun syn({.columns = 12, .rows = 12, .frames = 30});
