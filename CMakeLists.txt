@@ -12,16 +12,24 @@ endif()
 option(CHAINSCOPE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CHAINSCOPE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(CHAINSCOPE_BUILD_BENCH "Build the Google Benchmark kernels" ON)
+# libFuzzer targets of the input readers (docs/fuzzing.md). Needs clang; builds only
+# tests/fuzz/ and the sim/ sources the readers are made of, instrumented with ASan+UBSan.
+option(CHAINSCOPE_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; nothing else is built)" OFF)
+if(CHAINSCOPE_FUZZ AND NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "CHAINSCOPE_FUZZ=ON needs clang (CC=clang CXX=clang++, e.g. `cmake --preset fuzz`)")
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(Boost 1.74 REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(tomlplusplus REQUIRED)
-find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+if(NOT CHAINSCOPE_FUZZ)
+  find_package(Boost 1.74 REQUIRED)
+  find_package(CLI11 REQUIRED)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+endif()
 
 # Options and warnings shared by every target. -ffp-contract=off keeps results identical
 # whatever the compiler fuses, so thread counts and builds agree to the last bit.
@@ -33,6 +41,15 @@ target_compile_options(chainscope_options INTERFACE
 if(CHAINSCOPE_SANITIZE)
   target_compile_options(chainscope_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(chainscope_options INTERFACE -fsanitize=address,undefined)
+endif()
+if(CHAINSCOPE_FUZZ)
+  # Coverage for libFuzzer and ASan+UBSan in the project code; the targets add
+  # -fsanitize=fuzzer (tests/fuzz/CMakeLists.txt). A UBSan report aborts, so it is a finding.
+  target_compile_options(chainscope_options INTERFACE
+    -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(chainscope_options INTERFACE -fsanitize=address,undefined)
+  add_subdirectory(tests/fuzz)
+  return()
 endif()
 
 add_subdirectory(sim)

@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets (fuzz preset, build/fuzz) and runs each for SECONDS (default 60)
+# on a copy of its seed corpus in tests/fuzz/corpus/ (docs/fuzzing.md). Prints per target the
+# executions and whether it found anything; exits non-zero on any finding. The findings
+# (crash-*, leak-*, timeout-*, oom-*) and the grown corpus stay in build/fuzz/work/<target>/.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds="${1:-60}"
+targets=(fuzz_scene_loader fuzz_grain_file fuzz_run_reader)
+
+# Debian's clang and libFuzzer (libfuzzer-14-dev matches Debian 12's clang 14).
+missing=()
+for p in clang libfuzzer-14-dev; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  echo "fuzz: installing ${missing[*]}" >&2
+  $sudo apt-get update -q
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q "${missing[@]}"
+fi
+
+start=$(date +%s)
+cmake --preset fuzz >/dev/null
+cmake --build --preset fuzz -j "$(nproc)"
+echo "fuzz: built in $(( $(date +%s) - start )) s"
+
+# The targets write their input to a scratch file: keep it in memory when /dev/shm is there.
+if [ -z "${TMPDIR:-}" ] && [ -d /dev/shm ] && [ -w /dev/shm ]; then export TMPDIR=/dev/shm; fi
+export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1}"
+export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1}"
+
+failed=0
+summary=()
+for t in "${targets[@]}"; do
+  work="build/fuzz/work/$t"
+  rm -rf "$work"
+  mkdir -p "$work/corpus" "$work/findings"
+  cp tests/fuzz/corpus/"$t"/* "$work/corpus/"
+  args=(-max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
+        -artifact_prefix="$work/findings/")
+  [ "$t" = fuzz_scene_loader ] && args+=(-dict=tests/fuzz/scene.dict)
+  echo "fuzz: $t for $seconds s"
+  rc=0
+  build/fuzz/tests/fuzz/"$t" "${args[@]}" "$work/corpus" >"$work/log.txt" 2>&1 || rc=$?
+  runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$work/log.txt" | tail -n 1)
+  rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$work/log.txt" | tail -n 1)
+  found=$(find "$work/findings" -type f | wc -l)
+  if [ "$rc" -ne 0 ] || [ "$found" -ne 0 ]; then
+    failed=1
+    summary+=("$t: FINDING after ${runs:-?} executions (exit $rc); see $work/log.txt and $work/findings/")
+    grep -E "^(==[0-9]+==ERROR|SUMMARY|.*runtime error)" "$work/log.txt" | head -n 5 >&2 || true
+  else
+    summary+=("$t: ${runs:-?} executions (${rate:-?}/s), nothing found")
+  fi
+done
+printf 'fuzz: %s\n' "${summary[@]}"
+exit "$failed"
