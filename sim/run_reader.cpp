@@ -153,6 +153,9 @@ struct RunReader::Impl {
     if (!a.valid()) fail(fmt::format("missing attribute '{}'", name));
     h5::Handle t = h5::type(H5Aget_type(a));
     if (H5Tget_class(t) != H5T_STRING) fail(fmt::format("attribute '{}' is not a string", name));
+    // H5Aread fills one string per element: an array of strings would overrun `p` or `s`.
+    h5::Handle sp = h5::space(H5Aget_space(a));
+    if (H5Sget_simple_extent_npoints(sp) != 1) fail(fmt::format("attribute '{}' is not a single string", name));
     if (H5Tis_variable_str(t) > 0) {
       h5::Handle mt = h5::type(H5Tcopy(H5T_C_S1));
       H5Tset_size(mt, H5T_VARIABLE);
@@ -160,7 +163,6 @@ struct RunReader::Impl {
       char* p = nullptr;
       if (H5Aread(a, mt, &p) < 0) fail(fmt::format("cannot read attribute '{}'", name));
       std::string s = p != nullptr ? p : "";
-      h5::Handle sp = h5::space(H5Aget_space(a));
       H5Dvlen_reclaim(mt, sp, H5P_DEFAULT, &p);
       return s;
     }

@@ -618,6 +618,37 @@ TEST_F(RunFileTest, WrongFormatVersionIsInputError) {
   expect_input_error([&] { RunReader r(path); }, path, "format_version 2, this chainscope reads version 1");
 }
 
+// A string attribute holding an array of strings (fixed or variable length) is refused
+// before it is read: reading it into one string would write past it.
+TEST_F(RunFileTest, StringAttributeHoldingAnArrayIsInputError) {
+  for (const bool variable : {false, true}) {
+    SCOPED_TRACE(variable ? "variable-length strings" : "fixed-length strings");
+    const fs::path path = dir_ / (variable ? "vlen.h5" : "fixed.h5");
+    write_run(path, make_run(2));
+    edit_file(path, [&](hid_t f) {
+      H5Adelete(f, "format");
+      const hid_t t = H5Tcopy(H5T_C_S1);
+      const hsize_t n = 2;
+      const hid_t s = H5Screate_simple(1, &n, nullptr);
+      if (variable) {
+        H5Tset_size(t, H5T_VARIABLE);
+        const char* v[2] = {"chainscope-run", "chainscope-run"};
+        const hid_t a = H5Acreate2(f, "format", t, s, H5P_DEFAULT, H5P_DEFAULT);
+        H5Awrite(a, t, v);
+        H5Aclose(a);
+      } else {
+        H5Tset_size(t, 14);
+        const hid_t a = H5Acreate2(f, "format", t, s, H5P_DEFAULT, H5P_DEFAULT);
+        H5Awrite(a, t, "chainscope-runchainscope-run");
+        H5Aclose(a);
+      }
+      H5Sclose(s);
+      H5Tclose(t);
+    });
+    expect_input_error([&] { RunReader r(path); }, path, "attribute 'format' is not a single string");
+  }
+}
+
 TEST_F(RunFileTest, MissingDatasetIsInputError) {
   const fs::path path = dir_ / "run.h5";
   write_run(path, make_run(2));
