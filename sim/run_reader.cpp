@@ -36,6 +36,10 @@ constexpr const char* kRequiredDatasets[] = {
 // keep a few decompressed chunks instead of inflating each one once per frame.
 constexpr std::size_t kContactCacheBytes = 4u << 20;
 
+// Metadata read attempts of a SWMR open: 2^25 ns (about 34 ms) of waiting in all for a
+// block that a live writer is rewriting, instead of HDF5's 100 (2^100 ns) on a damaged file.
+constexpr unsigned kSwmrReadAttempts = 25;
+
 }  // namespace
 
 struct RunReader::Impl {
@@ -213,7 +217,11 @@ struct RunReader::Impl {
                          h5::error_stack_text()));
       std::string first_error = h5::error_stack_text();
       // A writer killed in SWMR mode leaves its "open for writing" mark: read it as SWMR.
-      fid = H5Fopen(path.c_str(), H5F_ACC_RDONLY | H5F_ACC_SWMR_READ, H5P_DEFAULT);
+      // SWMR reads retry a metadata block whose checksum fails, sleeping twice as long each
+      // time; HDF5's default of 100 attempts never ends on a damaged file, so bound them.
+      h5::Handle fapl = h5::plist(H5Pcreate(H5P_FILE_ACCESS));
+      H5Pset_metadata_read_attempts(fapl, kSwmrReadAttempts);
+      fid = H5Fopen(path.c_str(), H5F_ACC_RDONLY | H5F_ACC_SWMR_READ, fapl);
       if (fid < 0)
         fail(fmt::format("HDF5 cannot open it ({}); the file is damaged or truncated", first_error));
     }

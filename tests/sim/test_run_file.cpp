@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -675,6 +676,25 @@ TEST_F(RunFileTest, TruncatedFileIsInputError) {
   fs::copy_file(path, cut);
   fs::resize_file(cut, fs::file_size(path) / 2);
   expect_input_error([&] { RunReader r(cut); }, cut, "truncated");
+}
+
+// A damaged superblock (its checksum fails) is refused at once: the SWMR retry of the open
+// must not wait on HDF5's metadata read attempts, whose sleeps double each time.
+TEST_F(RunFileTest, DamagedSuperblockFailsPromptly) {
+  const fs::path path = dir_ / "run.h5";
+  write_run(path, make_run(2));
+  {
+    std::fstream f(path, std::ios::binary | std::ios::in | std::ios::out);
+    char version = 0;
+    f.seekg(8);
+    f.get(version);
+    ASSERT_GE(version, 2) << "expected a superblock with a checksum (version 2 or 3)";
+    f.seekp(47);  // last byte of the superblock's checksum (48-byte superblock, 8-byte addresses)
+    f.put('\x5a');
+  }
+  const auto start = std::chrono::steady_clock::now();
+  expect_input_error([&] { RunReader r(path); }, path, "damaged");
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(10));
 }
 
 // A writer killed with SIGKILL after K frames leaves `.part` readable with exactly K frames.
