@@ -41,6 +41,9 @@ for t in "${targets[@]}"; do
   args=(-max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
         -artifact_prefix="$work/findings/")
   [ "$t" = fuzz_scene_loader ] && args+=(-dict=tests/fuzz/scene.dict)
+  # HDF5 may ask malloc for what a damaged file says and cope with null (fuzz_run_reader.cpp);
+  # the RSS limit still bounds what is really used.
+  [ "$t" = fuzz_run_reader ] && args+=(-malloc_limit_mb=1048576)
   echo "fuzz: $t for $seconds s"
   rc=0
   build/fuzz/tests/fuzz/"$t" "${args[@]}" "$work/corpus" >"$work/log.txt" 2>&1 || rc=$?

@@ -74,6 +74,14 @@ void read_everything(const std::filesystem::path& path) {
 
 }  // namespace
 
+// HDF5 allocates what a damaged file's metadata says and gives up when malloc returns null,
+// as glibc's does for an impossible size: let ASan's malloc return null too (a throwing
+// `new` in the project still aborts, so a huge allocation of ours stays a finding).
+extern "C" const char* __asan_default_options() { return "allocator_may_return_null=1"; }
+// HDF5 1.10 leaks on some error paths of a damaged file; leaks of our own HDF5 objects are
+// caught by the open-object count below, so leaks that pass through HDF5 are not reported.
+extern "C" const char* __lsan_default_suppressions() { return "leak:libhdf5\n"; }
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static ScratchFile scratch;
   {
