@@ -36,6 +36,10 @@ constexpr const char* kRequiredDatasets[] = {
 // keep a few decompressed chunks instead of inflating each one once per frame.
 constexpr std::size_t kContactCacheBytes = 4u << 20;
 
+// Metadata read attempts of a SWMR open: 2^25 ns (about 34 ms) of waiting in all for a
+// block that a live writer is rewriting, instead of HDF5's 100 (2^100 ns) on a damaged file.
+constexpr unsigned kSwmrReadAttempts = 25;
+
 }  // namespace
 
 struct RunReader::Impl {
@@ -156,6 +160,9 @@ struct RunReader::Impl {
     if (!a.valid()) fail(fmt::format("missing attribute '{}'", name));
     h5::Handle t = h5::type(H5Aget_type(a));
     if (H5Tget_class(t) != H5T_STRING) fail(fmt::format("attribute '{}' is not a string", name));
+    // H5Aread fills one string per element: an array of strings would overrun `p` or `s`.
+    h5::Handle sp = h5::space(H5Aget_space(a));
+    if (H5Sget_simple_extent_npoints(sp) != 1) fail(fmt::format("attribute '{}' is not a single string", name));
     if (H5Tis_variable_str(t) > 0) {
       h5::Handle mt = h5::type(H5Tcopy(H5T_C_S1));
       H5Tset_size(mt, H5T_VARIABLE);
@@ -163,7 +170,6 @@ struct RunReader::Impl {
       char* p = nullptr;
       if (H5Aread(a, mt, &p) < 0) fail(fmt::format("cannot read attribute '{}'", name));
       std::string s = p != nullptr ? p : "";
-      h5::Handle sp = h5::space(H5Aget_space(a));
       H5Dvlen_reclaim(mt, sp, H5P_DEFAULT, &p);
       return s;
     }
@@ -213,8 +219,10 @@ struct RunReader::Impl {
       // A writer killed in SWMR mode leaves its "open for writing" mark, and one whose
       // write failed (a file size limit) may leave the file shorter than its superblock
       // says: read both in SWMR mode, which reads what is there. read_info() refuses a
-      // truncated file that claims to be complete (a copy cut short).
-      const hid_t access = truncated.empty() ? H5P_DEFAULT : short_file_access();
+      // truncated file that claims to be complete (a copy cut short). SWMR reads retry a
+      // metadata block whose checksum fails, sleeping twice as long each time; HDF5's
+      // default of 100 attempts never ends on a damaged file, so they are bounded.
+      const hid_t access = truncated.empty() ? swmr_access() : short_file_access();
       if (!truncated.empty()) fid = H5Fopen(path.c_str(), H5F_ACC_RDONLY, access);
       if (fid < 0) fid = H5Fopen(path.c_str(), H5F_ACC_RDONLY | H5F_ACC_SWMR_READ, access);
       if (fid < 0) {
@@ -230,6 +238,12 @@ struct RunReader::Impl {
   // the checks of the index, events and drag samples leave out of a `.part`. Metadata that
   // is missing fails its checksum: read it once, not again and again as SWMR reading does
   // for a writer still at work.
+  hid_t swmr_access() {
+    fapl = h5::plist(H5Pcreate(H5P_FILE_ACCESS));
+    (void)H5Pset_metadata_read_attempts(fapl, kSwmrReadAttempts);
+    return fapl;
+  }
+
   hid_t short_file_access() {
     fapl = h5::plist(H5Pcreate(H5P_FILE_ACCESS));
     hbool_t skip = true;

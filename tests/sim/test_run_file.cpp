@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -618,6 +619,37 @@ TEST_F(RunFileTest, WrongFormatVersionIsInputError) {
   expect_input_error([&] { RunReader r(path); }, path, "format_version 2, this chainscope reads version 1");
 }
 
+// A string attribute holding an array of strings (fixed or variable length) is refused
+// before it is read: reading it into one string would write past it.
+TEST_F(RunFileTest, StringAttributeHoldingAnArrayIsInputError) {
+  for (const bool variable : {false, true}) {
+    SCOPED_TRACE(variable ? "variable-length strings" : "fixed-length strings");
+    const fs::path path = dir_ / (variable ? "vlen.h5" : "fixed.h5");
+    write_run(path, make_run(2));
+    edit_file(path, [&](hid_t f) {
+      H5Adelete(f, "format");
+      const hid_t t = H5Tcopy(H5T_C_S1);
+      const hsize_t n = 2;
+      const hid_t s = H5Screate_simple(1, &n, nullptr);
+      if (variable) {
+        H5Tset_size(t, H5T_VARIABLE);
+        const char* v[2] = {"chainscope-run", "chainscope-run"};
+        const hid_t a = H5Acreate2(f, "format", t, s, H5P_DEFAULT, H5P_DEFAULT);
+        H5Awrite(a, t, v);
+        H5Aclose(a);
+      } else {
+        H5Tset_size(t, 14);
+        const hid_t a = H5Acreate2(f, "format", t, s, H5P_DEFAULT, H5P_DEFAULT);
+        H5Awrite(a, t, "chainscope-runchainscope-run");
+        H5Aclose(a);
+      }
+      H5Sclose(s);
+      H5Tclose(t);
+    });
+    expect_input_error([&] { RunReader r(path); }, path, "attribute 'format' is not a single string");
+  }
+}
+
 TEST_F(RunFileTest, MissingDatasetIsInputError) {
   const fs::path path = dir_ / "run.h5";
   write_run(path, make_run(2));
@@ -644,6 +676,25 @@ TEST_F(RunFileTest, TruncatedFileIsInputError) {
   fs::copy_file(path, cut);
   fs::resize_file(cut, fs::file_size(path) / 2);
   expect_input_error([&] { RunReader r(cut); }, cut, "truncated");
+}
+
+// A damaged superblock (its checksum fails) is refused at once: the SWMR retry of the open
+// must not wait on HDF5's metadata read attempts, whose sleeps double each time.
+TEST_F(RunFileTest, DamagedSuperblockFailsPromptly) {
+  const fs::path path = dir_ / "run.h5";
+  write_run(path, make_run(2));
+  {
+    std::fstream f(path, std::ios::binary | std::ios::in | std::ios::out);
+    char version = 0;
+    f.seekg(8);
+    f.get(version);
+    ASSERT_GE(version, 2) << "expected a superblock with a checksum (version 2 or 3)";
+    f.seekp(47);  // last byte of the superblock's checksum (48-byte superblock, 8-byte addresses)
+    f.put('\x5a');
+  }
+  const auto start = std::chrono::steady_clock::now();
+  expect_input_error([&] { RunReader r(path); }, path, "damaged");
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(10));
 }
 
 // A writer killed with SIGKILL after K frames leaves `.part` readable with exactly K frames.
