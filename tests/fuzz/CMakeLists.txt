@@ -5,6 +5,13 @@
 # chainscope_options), not the simulator, so the fuzz build stays small.
 add_library(chainscope_fuzz_readers STATIC
   ${PROJECT_SOURCE_DIR}/sim/scene_loader.cpp
+  ${PROJECT_SOURCE_DIR}/sim/scene.cpp
+  ${PROJECT_SOURCE_DIR}/sim/scene_schema.cpp
+  ${PROJECT_SOURCE_DIR}/sim/scene_key.cpp
+  ${PROJECT_SOURCE_DIR}/sim/scene_checks.cpp
+  ${PROJECT_SOURCE_DIR}/sim/scene_to_toml.cpp
+  ${PROJECT_SOURCE_DIR}/sim/toml_text.cpp
+  ${PROJECT_SOURCE_DIR}/sim/closest_key.cpp
   ${PROJECT_SOURCE_DIR}/sim/grain_file.cpp
   ${PROJECT_SOURCE_DIR}/sim/run_reader.cpp
   ${PROJECT_SOURCE_DIR}/sim/frame.cpp)
