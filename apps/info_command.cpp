@@ -12,6 +12,7 @@
 #include "apps/commands.hpp"
 #include "sim/errors.hpp"
 #include "sim/run_reader.hpp"
+#include "sim/run_state.hpp"
 
 namespace chainscope::apps {
 
@@ -58,6 +59,25 @@ std::string grain_summary(const sim::Bodies& bodies) {
   return fmt::format("{}, {} sizes, d = {:.4g} .. {:.4g} mm", text, by_radius.size(), 2e3 * *rmin, 2e3 * *rmax);
 }
 
+// Whether `simulate --resume` can continue an unfinished run, and from where.
+std::string resume_text(const std::filesystem::path& path, const sim::RunInfo& info) {
+  const std::filesystem::path run_file = sim::run_file_of_part(path);
+  if (run_file.empty()) return "not a .part: nothing to resume";
+  const std::filesystem::path state = sim::run_state_path(run_file);
+  std::error_code ec;
+  if (!std::filesystem::exists(state, ec)) return fmt::format("no checkpoint ({} is missing): rerun the scene", state.string());
+  try {
+    const sim::RunStateFile file(state);
+    const sim::RunCheckpoint& c = file.checkpoint();
+    if (c.run_id != info.run_id) return fmt::format("{} is the checkpoint of another run: rerun the scene", state.string());
+    const std::int64_t step = c.progress.next_step - 1;
+    return fmt::format("from step {} (t = {:.6g} s, {} frames): chainscope simulate --resume {}", step,
+                       static_cast<double>(step) * info.dt, c.progress.frames, path.string());
+  } catch (const sim::InputError& e) {
+    return e.what();
+  }
+}
+
 void run_info(const InfoOptions& o) {
   const std::filesystem::path path = o.run_file;
   const sim::RunReader reader(path);
@@ -71,7 +91,7 @@ void run_info(const InfoOptions& o) {
   const auto size = std::filesystem::file_size(path, ec);
   row("file", fmt::format("{} ({})", path.string(), ec ? std::string("size unknown") : human_bytes(size)));
   row("format", fmt::format("chainscope-run version 1, written by chainscope {}", info.chainscope_version));
-  row("created", info.created);
+  row("created", info.run_id.empty() ? info.created : fmt::format("{} (run id {})", info.created, info.run_id));
   // A run that stopped (a failure, a signal, a full disk) says why in stop_reason; a
   // killed one, or one still going, has none (docs/run_file.md).
   const std::string why = reader.stop_reason().empty()
@@ -82,6 +102,7 @@ void run_info(const InfoOptions& o) {
                     : frames == 0 ? fmt::format("incomplete: no frame was completed ({})", why)
                                   : fmt::format("incomplete: readable up to frame {} ({} frames, counted from 0; {})",
                                                 frames - 1, frames, why));
+  if (!reader.complete()) row("resume", resume_text(path, info));
   row("grains", grain_summary(info.bodies));
   const std::int64_t intruder = info.bodies.intruder_index();
   if (intruder >= 0) {

@@ -1,9 +1,11 @@
 // chainscope simulate [SCENE.toml] [-o run.h5] [--set KEY=VALUE]... [--threads N]
+// chainscope simulate --resume RUN.h5.part [--threads N]
 #include <fmt/core.h>
 #include <omp.h>
 
 #include <algorithm>
 #include <filesystem>
+#include <functional>
 #include <memory>
 
 #include "apps/chains_report.hpp"
@@ -16,6 +18,8 @@
 #include "apps/run_writer_options.hpp"
 #include "apps/stop_on_signals.hpp"
 #include "sim/errors.hpp"
+#include "sim/run_reader.hpp"
+#include "sim/run_state.hpp"
 #include "sim/run_writer.hpp"
 #include "sim/scene_loader.hpp"
 #include "sim/simulation.hpp"
@@ -34,6 +38,8 @@ struct SimulateOptions {
   bool threads_given = false;  // --threads on the command line
   std::vector<std::string> analyze;  // in-situ analyses: fabric, drag, chains
   std::string report_dir = ".";
+  std::string resume;   // --resume: the `.part` of the run to continue
+  bool output_given = false;
 };
 
 // In-situ analyses, the same consumers `fabric`, `drag` and `track-chains` run offline.
@@ -145,32 +151,48 @@ void print_summary(const sim::RunSummary& s, const sim::RunInfo& info, const sim
   if (std::filesystem::exists(sim::xdmf_path(out))) fmt::print("ParaView: {}\n", sim::xdmf_path(out).string());
 }
 
-void run_simulate(const SimulateOptions& o) {
-  sim::Scene scene = o.scene_file.empty()
-                         ? sim::load_scene_string(kDemoSceneToml, "built-in demo scene", {}, o.overrides)
-                         : sim::load_scene_file(o.scene_file, o.overrides);
-  if (o.threads_given) {
-    check_thread_count(o.threads);
-    scene.run.threads = o.threads;
-  }
-  const std::filesystem::path out = o.output;
-  check_run_output(out, o.scene_file, scene);
-  // Created (and locked) before any work, so a second writer or a bad name is refused at once.
-  sim::RunWriter writer(out, run_writer_options(scene));
+// Stores a checkpoint of the run at every call (sim/run_state.hpp). One that cannot be
+// written is said once: the run goes on, and a resume starts from the one before.
+class Checkpoints {
+ public:
+  Checkpoints(sim::RunWriter& writer, sim::Simulation& simulation)
+      : writer_(writer), simulation_(simulation), path_(sim::run_state_path(writer.final_path())) {}
 
-  if (!o.analyze.empty() && !std::filesystem::is_directory(o.report_dir))
-    throw sim::InputError(fmt::format("--report-dir {}: folder does not exist", o.report_dir));
-  auto analyses = make_analyses(o);
-  sim::StopRequest stop;
-  const StopOnSignals on_signals(stop);
-  ProgressLine progress;
-  sim::Simulation simulation(scene, sim::scene_to_toml(scene), scene.run.threads);
-  simulation.stop_on(&stop);
+  void operator()(const sim::RunProgress& progress) {
+    writer_.flush_pending();
+    const sim::RunInfo& info = simulation_.info();
+    const sim::RunCheckpoint c{info.run_id, info.scene_toml, CHAINSCOPE_VERSION, progress, writer_.rows()};
+    try {
+      sim::write_run_state(path_, c, simulation_.world());
+    } catch (const sim::RuntimeFailure& e) {
+      std::error_code ec;
+      std::filesystem::remove(std::filesystem::path(path_.string() + ".tmp"), ec);
+      if (!warned_)
+        fmt::print(stderr, "chainscope: warning: {}; the run goes on, and --resume would continue it from {}\n",
+                   e.what(), std::filesystem::exists(path_, ec) ? "the checkpoint before" : "nowhere (rerun it)");
+      warned_ = true;
+    }
+  }
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  sim::RunWriter& writer_;
+  sim::Simulation& simulation_;
+  std::filesystem::path path_;
+  bool warned_ = false;
+};
+
+// Runs a prepared (or resumed) simulation into the writer and the analyses, with
+// checkpoints, and prints the summary. `prepare` is called first, inside the same error
+// handling (it may be stopped by a signal).
+void execute(sim::Simulation& simulation, sim::RunWriter& writer, std::vector<std::unique_ptr<sim::EventSink>>& analyses,
+             const sim::Scene& scene, ProgressLine& progress, const std::function<void()>& prepare) {
+  Checkpoints checkpoints(writer, simulation);
+  simulation.checkpoint_every(scene.output.checkpoint_interval, std::ref(checkpoints));
   sim::RunSummary summary;
+  const std::string part = writer.part_path().string();
   try {
-    const sim::PrepareSummary prep = simulation.prepare(progress.callback());
-    progress.clear();
-    print_plan(o, scene, prep, simulation);
+    prepare();
     sim::EventBus bus;
     bus.subscribe(writer);
     for (auto& sink : analyses) bus.subscribe(*sink);
@@ -183,21 +205,118 @@ void run_simulate(const SimulateOptions& o) {
     if (!std::filesystem::exists(writer.part_path(), ec))
       throw sim::Stopped(e.signal(), fmt::format("{}; nothing was written", e.what()));
     throw sim::Stopped(e.signal(), fmt::format("{}; {} holds every frame up to then and opens with any HDF5 reader "
-                                               "(chainscope info {})",
-                                               e.what(), writer.part_path().string(), writer.part_path().string()));
+                                               "(chainscope info {}); `chainscope simulate --resume {}` continues it",
+                                               e.what(), part, part, part));
   } catch (const std::exception& e) {
     progress.clear();
     writer.close_unfinished(e.what());
     throw;
   }
   progress.clear();
+  std::error_code ec;
+  std::filesystem::remove(checkpoints.path(), ec);  // the run is whole: nothing to resume
   if (!writer.warning().empty()) fmt::print(stderr, "chainscope: warning: {}\n", writer.warning());
-  print_summary(summary, simulation.info(), scene, out);
+  print_summary(summary, simulation.info(), scene, writer.final_path());
   // The run file is complete; an in-situ chain report that could not be written is the
   // run's failure, as it is for track-chains.
   for (const auto& sink : analyses)
     if (const auto* chains = dynamic_cast<const ChainReport*>(sink.get()); chains && !chains->totals().error.empty())
       throw sim::RuntimeFailure("chain report: " + chains->totals().error);
+}
+
+void run_simulate(const SimulateOptions& o) {
+  sim::Scene scene = o.scene_file.empty()
+                         ? sim::load_scene_string(kDemoSceneToml, "built-in demo scene", {}, o.overrides)
+                         : sim::load_scene_file(o.scene_file, o.overrides);
+  if (o.threads_given) {
+    check_thread_count(o.threads);
+    scene.run.threads = o.threads;
+  }
+  const std::filesystem::path out = o.output;
+  check_run_output(out, o.scene_file, scene);
+  // Created (and locked) before any work, so a second writer or a bad name is refused at once.
+  sim::RunWriter writer(out, run_writer_options(scene));
+  // A checkpoint of an earlier run of this name would not be this run's.
+  std::error_code ec;
+  std::filesystem::remove(sim::run_state_path(out), ec);
+
+  if (!o.analyze.empty() && !std::filesystem::is_directory(o.report_dir))
+    throw sim::InputError(fmt::format("--report-dir {}: folder does not exist", o.report_dir));
+  auto analyses = make_analyses(o);
+  sim::StopRequest stop;
+  const StopOnSignals on_signals(stop);
+  ProgressLine progress;
+  sim::Simulation simulation(scene, sim::scene_to_toml(scene), scene.run.threads);
+  simulation.stop_on(&stop);
+  execute(simulation, writer, analyses, scene, progress, [&] {
+    const sim::PrepareSummary prep = simulation.prepare(progress.callback());
+    progress.clear();
+    print_plan(o, scene, prep, simulation);
+  });
+}
+
+// Continues a run from the last checkpoint of its `.part` (docs/run_file.md, section 6).
+void resume_simulate(const SimulateOptions& o) {
+  if (!o.scene_file.empty() || !o.overrides.empty() || o.output_given)
+    throw sim::InputError(fmt::format("--resume {}: the run goes on as it began, into the same file; give no scene "
+                                      "file, --set or -o",
+                                      o.resume));
+  if (!o.analyze.empty())
+    throw sim::InputError(fmt::format("--resume {}: --analyze needs the whole run; run fabric, drag or track-chains "
+                                      "on the finished run file",
+                                      o.resume));
+  const std::filesystem::path out = sim::run_file_of_part(o.resume);
+  if (out.empty())
+    throw sim::InputError(fmt::format("--resume {}: give the .part file that a run which did not finish left "
+                                      "(RUN.h5.part)",
+                                      o.resume));
+  std::error_code ec;
+  if (!std::filesystem::exists(o.resume, ec) && std::filesystem::exists(out, ec))
+    throw sim::InputError(fmt::format("--resume {}: no such file; the run finished into {}, there is nothing to continue",
+                                      o.resume, out.string()));
+  const sim::RunReader source(o.resume);
+  if (source.complete())
+    throw sim::InputError(fmt::format("--resume {}: the run finished; there is nothing to continue", o.resume));
+  if (source.stop_reason().rfind("blow-up", 0) == 0)
+    throw sim::InputError(fmt::format("--resume {}: the run failed ({}); it would fail the same way again: change the "
+                                      "scene and rerun it",
+                                      o.resume, source.stop_reason()));
+  if (!std::filesystem::exists(sim::run_state_path(out), ec))
+    throw sim::InputError(fmt::format("--resume {}: no checkpoint beside it ({}): the run ended before its first one, "
+                                      "output.checkpoint_interval = {} s of wall time after it began; delete {} and "
+                                      "rerun the scene",
+                                      o.resume, sim::run_state_path(out).string(),
+                                      source.info().scene.output.checkpoint_interval, o.resume));
+  const sim::RunStateFile state(sim::run_state_path(out));
+  const sim::RunCheckpoint& c = state.checkpoint();
+  if (source.info().run_id.empty() || c.run_id != source.info().run_id || c.scene_toml != source.info().scene_toml)
+    throw sim::InputError(fmt::format("--resume {}: {} is the checkpoint of another run (run_id {}, this one {}); "
+                                      "delete {} and rerun the scene",
+                                      o.resume, sim::run_state_path(out).string(), c.run_id, source.info().run_id,
+                                      o.resume));
+  if (c.chainscope_version != CHAINSCOPE_VERSION || source.info().chainscope_version != CHAINSCOPE_VERSION)
+    throw sim::InputError(fmt::format("--resume {}: written by chainscope {}, this is {}; resume it with the "
+                                      "chainscope that began it",
+                                      o.resume, source.info().chainscope_version, CHAINSCOPE_VERSION));
+  sim::Scene scene = source.info().scene;
+  if (o.threads_given) {
+    check_thread_count(o.threads);
+    scene.run.threads = o.threads;
+  }
+  sim::RunWriter writer(out, run_writer_options(scene), source, c.rows);
+  std::vector<std::unique_ptr<sim::EventSink>> analyses;
+  sim::StopRequest stop;
+  const StopOnSignals on_signals(stop);
+  ProgressLine progress;
+  sim::Simulation simulation(scene, c.scene_toml, scene.run.threads);
+  simulation.stop_on(&stop);
+  simulation.resume(state.grains(), source.info().dt, source.info(), [&](sim::World& w) { state.restore(w); },
+                    c.progress);
+  const std::int64_t step = c.progress.next_step - 1;
+  fmt::print("resuming: {} at step {} of {} (t = {:.6g} s), {} frames kept; {} threads\n", o.resume, step,
+             simulation.total_steps(), static_cast<double>(step) * source.info().dt, c.progress.frames,
+             simulation.threads());
+  execute(simulation, writer, analyses, scene, progress, [] {});
 }
 
 }  // namespace
@@ -207,7 +326,11 @@ void add_simulate_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("simulate", "Run the DEM simulation of a scene and write the HDF5 run file");
   cmd->add_option("scene", opts->scene_file, "Scene file (TOML); without it, the built-in demo scene runs");
   cmd->add_option("-o,--output", opts->output, "Run file to write (written as OUT.part, renamed when the run ends)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->each([opts](const std::string&) { opts->output_given = true; });
+  cmd->add_option("--resume", opts->resume,
+                  "Continue the run that left RUN.h5.part (killed, stopped or out of disk) from its last checkpoint "
+                  "(RUN.h5.state)");
   cmd->add_option("--set", opts->overrides, "Override a scene key, e.g. --set basal.scale=0.1 (repeatable)");
   cmd->add_option("--threads", opts->threads,
                   "OpenMP threads, 0 to the processors of this machine (0: OMP_NUM_THREADS if set, else every "
@@ -218,7 +341,7 @@ void add_simulate_command(CLI::App& app) {
       ->delimiter(',');
   cmd->add_option("--report-dir", opts->report_dir, "Folder of the in-situ reports (DIR/fabric, DIR/drag, DIR/chains)")
       ->capture_default_str();
-  cmd->callback([opts] { run_simulate(*opts); });
+  cmd->callback([opts] { opts->resume.empty() ? run_simulate(*opts) : resume_simulate(*opts); });
 }
 
 }  // namespace chainscope::apps

@@ -53,6 +53,23 @@ class ActiveSets {
 
   std::size_t memory_bytes() const;
 
+  // Calls v(name, member) for every member, in a fixed order: what a checkpoint stores and
+  // restores (sim/run_state.hpp). Membership and order both shape later steps.
+  template <class V>
+  void visit_state(V& v) {
+    v("awake", awake_);
+    v("active", active_);
+    v("active_pairs", active_pairs_);
+    v("active_boundary", active_boundary_);
+    v("spinners", spinners_);
+    v("mark", mark_);
+    v("in_awake", in_awake_);
+    v("in_active", in_active_);
+    v("in_active_pair", in_active_pair_);
+    v("dirty", dirty_);
+    v("unsorted", unsorted_);
+  }
+
  private:
   void add_active(std::uint32_t k);
 

@@ -80,6 +80,7 @@ struct RunInfo {
   double intruder_floor_friction = 0.0;  // N, mu_iw m_int g (not part of F_D)
   std::string chainscope_version;
   std::string created;  // ISO 8601, UTC
+  std::string run_id;   // 16 hex digits drawn at random when the run began; empty in older files
 };
 
 }  // namespace chainscope::sim

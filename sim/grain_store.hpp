@@ -6,6 +6,7 @@
 // order the packing or the grain file gives them).
 #pragma once
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "sim/parallel/hot_array.hpp"
@@ -33,6 +34,19 @@ struct GrainStore {
   HotArray<double> x_ref, y_ref;  // positions at the last neighbour-list build, m
 
   std::size_t size() const { return x.size(); }
+
+  // Calls v(name, array) for every array, in a fixed order (sim/run_state.hpp).
+  template <class V>
+  void visit_state(V& v) {
+    for (auto [name, a] : {std::pair{"x", &x}, {"y", &y}, {"vx", &vx}, {"vy", &vy}, {"omega", &omega}, {"fx", &fx},
+                           {"fy", &fy}, {"torque", &torque}, {"cfx", &cfx}, {"cfy", &cfy}, {"radius", &radius},
+                           {"inv_mass", &inv_mass}, {"inv_inertia", &inv_inertia}, {"angle", &angle},
+                           {"mass", &mass}, {"x_ref", &x_ref}, {"y_ref", &y_ref}})
+      v(name, *a);
+    v("held", held);
+    v("asleep", asleep);
+    v("still_steps", still_steps);
+  }
 
   void resize(std::size_t n) {
     for (auto* v : {&x, &y, &vx, &vy, &omega, &fx, &fy, &torque, &cfx, &cfy, &radius, &inv_mass,

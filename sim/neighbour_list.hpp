@@ -6,6 +6,7 @@
 // before and after keeps its shear displacement.
 #pragma once
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "sim/contact_law.hpp"
@@ -72,6 +73,39 @@ class NeighbourList {
   const BoundaryPairs& boundary() const { return boundary_; }
   std::int64_t build_count() const { return builds_; }
   std::size_t memory_bytes() const;
+
+  // Calls v(name, member) for every member that carries over from step to step, in a fixed
+  // order: what a checkpoint stores and restores (sim/run_state.hpp). The cell binning's
+  // scratch is rebuilt by every build and left out.
+  template <class V>
+  void visit_state(V& v) {
+    v("skin", skin_);
+    v("intruder_ref_x", intruder_ref_x_);
+    v("intruder_ref_y", intruder_ref_y_);
+    v("builds", builds_);
+    GrainPairs& p = pairs_;
+    for (auto [name, a] : {std::pair{"pairs/i", &p.i}, {"pairs/j", &p.j}, {"pairs/first_begin", &p.first_begin},
+                           {"pairs/second_begin", &p.second_begin}, {"pairs/second_pair", &p.second_pair}})
+      v(name, *a);
+    v("pairs/history", p.history);
+    v("pairs/touching", p.touching);
+    for (auto [name, a] : {std::pair{"pairs/r_star", &p.r_star}, {"pairs/m_star", &p.m_star}, {"pairs/fx", &p.fx},
+                           {"pairs/fy", &p.fy}, {"pairs/torque_i", &p.torque_i}, {"pairs/torque_j", &p.torque_j}})
+      v(name, *a);
+    v("pairs/normal_force", p.normal_force);
+    v("pairs/tangential_force", p.tangential_force);
+    BoundaryPairs& b = boundary_;
+    v("boundary/grain", b.grain);
+    v("boundary/other", b.other);
+    v("boundary/history", b.history);
+    v("boundary/touching", b.touching);
+    v("boundary/fx", b.fx);
+    v("boundary/fy", b.fy);
+    v("boundary/torque", b.torque);
+    v("boundary/normal_force", b.normal_force);
+    v("boundary/tangential_force", b.tangential_force);
+    v("boundary/grain_begin", b.grain_begin);
+  }
 
  private:
   double skin_ = 0.0;

@@ -46,13 +46,29 @@ bool locks_unsupported(int err) { return err == ENOLCK || err == EINVAL || err =
 }  // namespace
 
 PartLock::PartLock(const std::filesystem::path& path) {
+  lock(path, true);
+  struct stat st {};
+  if (::fstat(fd_, &st) == 0 && st.st_size > 0) {
+    release();
+    throw InputError(fmt::format(
+        "'{}' already exists: it was left by a run that did not finish (killed, stopped or failed; `chainscope "
+        "info {}` tells which and how far it got) and holds that run's frames, so it is not overwritten; continue "
+        "it with `chainscope simulate --resume {}`, delete or rename it, or choose another output with -o",
+        path.string(), path.string(), path.string()));
+  }
+}
+
+PartLock::PartLock(const std::filesystem::path& path, Existing) { lock(path, false); }
+
+void PartLock::lock(const std::filesystem::path& path, bool create) {
   // A writer that finishes removes its `.part` while holding the lock: if the name no
   // longer leads to the file that was locked, lock the one it leads to now.
   for (int attempt = 0;; ++attempt) {
-    fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
+    fd_ = ::open(path.c_str(), O_RDWR | O_CLOEXEC | (create ? O_CREAT : 0), 0666);
     if (fd_ < 0)
-      throw InputError(fmt::format("cannot create run file '{}' ({}); check that the folder is writable",
-                                   path.string(), std::strerror(errno)));
+      throw InputError(create ? fmt::format("cannot create run file '{}' ({}); check that the folder is writable",
+                                            path.string(), std::strerror(errno))
+                              : fmt::format("cannot open '{}' to continue it ({})", path.string(), std::strerror(errno)));
     struct flock l = byte_lock(F_WRLCK, kWriterByte);
     if (::fcntl(fd_, F_OFD_SETLK, &l) < 0) {
       const int err = errno;
@@ -68,15 +84,6 @@ PartLock::PartLock(const std::filesystem::path& path) {
     release();
     if (attempt == 8)
       throw InputError(fmt::format("cannot write run file '{}': other processes keep replacing it", path.string()));
-  }
-  struct stat st {};
-  if (::fstat(fd_, &st) == 0 && st.st_size > 0) {
-    release();
-    throw InputError(fmt::format(
-        "'{}' already exists: it was left by a run that did not finish (killed, stopped or failed; `chainscope "
-        "info {}` tells which and how far it got) and holds that run's frames, so it is not overwritten; delete or "
-        "rename it, or choose another output with -o",
-        path.string(), path.string()));
   }
 }
 

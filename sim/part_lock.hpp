@@ -18,6 +18,10 @@ class PartLock {
   // a run that did not finish left it there, and it is not overwritten. On a filesystem
   // without locks the file is opened unlocked.
   explicit PartLock(const std::filesystem::path& path);
+  // Locks the existing `path`, data and all, to continue it (a resumed run); throws
+  // InputError naming the file if it does not exist or another writer holds it.
+  struct Existing {};
+  PartLock(const std::filesystem::path& path, Existing);
   ~PartLock();
   PartLock(PartLock&& other) noexcept;
   PartLock& operator=(PartLock&& other) noexcept;
@@ -34,6 +38,8 @@ class PartLock {
   void release();
 
  private:
+  // Opens (`create`: creating) and locks `path`.
+  void lock(const std::filesystem::path& path, bool create);
   int fd_ = -1;
 };
 

@@ -304,6 +304,7 @@ struct RunReader::Impl {
   void read_info() {
     info.chainscope_version = attr_string(file, "chainscope_version");
     info.created = attr_string(file, "created");
+    if (has_attr(file, "run_id")) info.run_id = attr_string(file, "run_id");
     info.scene_toml = attr_string(file, "scene_toml");
     info.dt = attr_number_or<double>(file, "dt", H5T_NATIVE_DOUBLE, 0.0);
     info.intruder_floor_friction =
@@ -540,6 +541,8 @@ RunReader::RunReader(const std::filesystem::path& path) : impl_(std::make_unique
 RunReader::~RunReader() = default;
 
 const RunInfo& RunReader::info() const { return impl_->info; }
+std::int64_t RunReader::hdf5_file() const { return impl_->file.get(); }
+
 const std::filesystem::path& RunReader::path() const { return impl_->path; }
 bool RunReader::complete() const { return impl_->complete; }
 const std::string& RunReader::stop_reason() const { return impl_->stop_reason; }

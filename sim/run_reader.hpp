@@ -51,6 +51,9 @@ class RunReader {
   std::vector<DragSample> read_drag() const;
   std::vector<ContactEvent> read_events() const;
 
+  // The open HDF5 file (an hid_t), for the writer that copies a run it resumes.
+  std::int64_t hdf5_file() const;
+
   // Feeds the run to a sink in the order the simulator would (see event_sink.hpp).
   void replay(EventSink& sink, const ReplayOptions& options = {}) const;
 

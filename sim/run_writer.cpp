@@ -31,6 +31,7 @@
 #include "sim/errors.hpp"
 #include "sim/hdf5_handle.hpp"
 #include "sim/part_lock.hpp"
+#include "sim/run_reader.hpp"
 #include "sim/xdmf_writer.hpp"
 
 namespace chainscope::sim {
@@ -129,6 +130,13 @@ constexpr std::array<SeriesSpec, kSeriesCount> kSpecs{{
      "a body index, or -1 left, -2 right, -3 bottom, -4 top wall"},
 }};
 
+// "group/name" of every series, in order.
+std::vector<std::string> series_names() {
+  std::vector<std::string> names;
+  for (const SeriesSpec& spec : kSpecs) names.push_back(fmt::format("{}/{}", spec.group, spec.name));
+  return names;
+}
+
 // One open run file: the layout and appending. Used for the `.part` file during the run
 // and for the final file written by on_finish().
 class RunFile {
@@ -159,6 +167,7 @@ class RunFile {
     attr_string(root, "chainscope_version", CHAINSCOPE_VERSION);
     attr_string(root, "scene_toml", info.scene_toml);
     attr_string(root, "created", info.created);
+    attr_string(root, "run_id", info.run_id);
     attr_double(root, "dt", info.dt);
     attr_double(root, "intruder_floor_friction", info.intruder_floor_friction);
     attr_int(root, "output_frames", options.frames ? 1 : 0);
@@ -221,6 +230,14 @@ class RunFile {
     if (w == -2) return {bodies_, 2};
     if (w == 2) return {2};
     return {};
+  }
+
+  // Adds `n` rows at the end of a series, for chunks written directly.
+  void extend(Series s, hsize_t n) {
+    std::vector<hsize_t> dims{rows_[s] + n};
+    for (hsize_t d : row_shape(s)) dims.push_back(d);
+    check(H5Dset_extent(series_[s], dims.data()), kSpecs[s].name);
+    rows_[s] += n;
   }
 
   // Appends `n` rows at the end of a series.
@@ -342,10 +359,11 @@ h5::Handle create_file(const std::filesystem::path& path, bool swmr) {
   return h5::file(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl));
 }
 
-// Copies every series of the finished `.part` file into `dst`. Frame chunks are copied
-// as stored (already compressed); contacts and events are read and rewritten in blocks
-// of whole chunks, which compresses them.
-void copy_series(hid_t src_file, RunFile& dst) {
+// Copies every series of the `.part` file into `dst`: all its rows, or the first
+// `limits[s]` of series s (a resumed run: the rows of its checkpoint). Frame chunks are
+// copied as stored (already compressed); contacts and events are read and rewritten in
+// blocks of whole chunks, which compresses them in the final file.
+void copy_series(hid_t src_file, RunFile& dst, const std::vector<std::uint64_t>* limits = nullptr) {
   std::vector<unsigned char> buf;
   for (std::size_t s = 0; s < kSeriesCount; ++s) {
     const SeriesSpec& spec = kSpecs[s];
@@ -358,17 +376,21 @@ void copy_series(hid_t src_file, RunFile& dst) {
     H5Sget_simple_extent_dims(space, dims.data(), nullptr);
     // /frames/contact_offset already holds its leading 0 in dst.
     const hsize_t skip = s == kOffset ? 1 : 0;
-    const hsize_t rows = dims[0] > skip ? dims[0] - skip : 0;
+    hsize_t available = dims[0];
+    if (limits) {
+      if (available < (*limits)[s])
+        dst.fail(fmt::format("the .part holds {} rows of {}, fewer than the {} of its checkpoint", available, name,
+                             (*limits)[s]));
+      available = (*limits)[s];
+    }
+    const hsize_t rows = available > skip ? available - skip : 0;
     if (rows == 0) continue;
     h5::Handle file_type = h5::type(H5Dget_type(src));
     h5::Handle mem_type = h5::type(H5Tget_native_type(file_type, H5T_DIR_ASCEND));
     const std::size_t row_bytes = H5Tget_size(mem_type) * dims[1] * dims[2];
     if (spec.filter == Filter::kAlways) {
       // One frame a chunk, filters identical in both files: copy the stored bytes.
-      const auto shape = dst.row_shape(static_cast<Series>(s));
-      std::vector<hsize_t> new_dims{rows};
-      new_dims.insert(new_dims.end(), shape.begin(), shape.end());
-      dst.check(H5Dset_extent(dst.series(static_cast<Series>(s)), new_dims.data()), spec.name);
+      dst.extend(static_cast<Series>(s), rows);
       for (hsize_t f = 0; f < rows; ++f) {
         const hsize_t offset[3] = {f, 0, 0};
         hsize_t bytes = 0;
@@ -416,6 +438,9 @@ struct RunWriter::Impl {
   hsize_t contacts = 0;
   XdmfRun xdmf;  // frame times and contact offsets, for the XDMF file
   std::string warning;  // the XDMF file could not be written
+  // A resumed run: the run it continues, and the rows of its checkpoint.
+  const RunReader* source = nullptr;
+  RunFileRows resume_rows;
 
   // Waiting for the next frame (or the end): written together so a flush never splits them.
   std::vector<DragSample> pending_drag;
@@ -561,6 +586,40 @@ struct RunWriter::Impl {
                                        file.string(), bytes, std::strerror(err), what));
   }
 
+  // A resumed run's start: `<path>.part.resume` gets the layout and the checkpoint's rows
+  // of the source, and replaces `<path>.part` (whose lock is held) once it is in SWMR mode.
+  // A resume killed before the rename leaves the source as it was.
+  void start_resumed() {
+    if (resume_rows.names != series_names())
+      throw InputError(fmt::format("cannot resume '{}': its checkpoint lists other datasets than this chainscope writes",
+                                   part.string()));
+    const std::filesystem::path next(part.string() + ".resume");
+    std::error_code ec;
+    std::filesystem::remove(next, ec);  // left by a resume that was killed: the lock of `.part` is ours
+    PartLock next_lock(next);
+    h5::Handle fid = create_file(next, true);
+    if (!fid.valid())
+      throw InputError(fmt::format("cannot create run file '{}' ({})", next.string(), h5::error_stack_text()));
+    file = std::make_unique<RunFile>(part, std::move(fid));
+    file->create_layout(info, options, false);
+    copy_series(static_cast<hid_t>(source->hdf5_file()), *file, &resume_rows.counts);
+    frames = resume_rows.counts[kFrameTime];
+    const std::vector<double> times = source->frame_times();
+    const std::vector<std::int64_t> offsets = source->contact_offsets();
+    if (times.size() < frames || offsets.size() < frames + 1)
+      throw InputError(fmt::format("cannot resume '{}': it holds {} complete frames, fewer than the {} of its checkpoint",
+                                   part.string(), times.size(), frames));
+    xdmf.times.assign(times.begin(), times.begin() + static_cast<std::ptrdiff_t>(frames));
+    xdmf.contact_offsets.assign(offsets.begin(), offsets.begin() + static_cast<std::ptrdiff_t>(frames + 1));
+    contacts = static_cast<hsize_t>(offsets[frames]);
+    file->check(H5Fstart_swmr_write(file->file()), "cannot enter SWMR write mode");
+    file->flush();
+    std::filesystem::rename(next, part, ec);
+    if (ec) throw RuntimeFailure(fmt::format("cannot rename '{}' to '{}' ({})", next.string(), part.string(), ec.message()));
+    lock = std::move(next_lock);
+    source = nullptr;
+  }
+
   // After a run that did not finish: records why in the closed `.part`.
   void write_stop_reason(const std::string& reason) {
     h5::Handle fid = h5::file(H5Fopen(part.c_str(), H5F_ACC_RDWR, H5P_DEFAULT));
@@ -638,7 +697,21 @@ RunWriter::RunWriter(std::filesystem::path path, RunWriterOptions options) : imp
   m.lock.name_process();
 }
 
+RunWriter::RunWriter(std::filesystem::path path, RunWriterOptions options, const RunReader& source, RunFileRows rows)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.path = std::move(path);
+  m.part = m.path;
+  m.part += ".part";
+  m.options = options;
+  m.source = &source;
+  m.resume_rows = std::move(rows);
+  m.lock = PartLock(m.part, PartLock::Existing{});
+  m.lock.name_process();
+}
+
 RunWriter::~RunWriter() {
+  // A resumed writer owns no file before on_start(): the `.part` it would continue stays.
   if (!impl_ || !impl_->file) return;
   // Not finished and not closed by close_unfinished(): the `.part` is closed all the same,
   // or removed if the run never started (it holds nothing).
@@ -687,6 +760,12 @@ void RunWriter::on_start(const RunInfo& info) {
   if (m.info.created.empty()) m.info.created = utc_now_iso8601();
   m.bodies = b.size();
   m.xdmf = XdmfRun{m.path.filename().string(), b.size(), {}, {0}};
+  if (m.source) {
+    m.start_resumed();
+    m.started = true;
+    m.lock.name_process();
+    return;
+  }
   m.file->create_layout(m.info, m.options, false);
   m.started = true;
   m.file->check(H5Fstart_swmr_write(m.file->file()), "cannot enter SWMR write mode");
@@ -777,6 +856,27 @@ void RunWriter::on_finish() {
   } else {
     std::filesystem::remove(xmf, ec);
   }
+}
+
+void RunWriter::flush_pending() {
+  Impl& m = *impl_;
+  if (!m.started || m.finished || !m.file || m.broken || m.full)
+    throw RuntimeFailure(fmt::format("run file '{}': nothing can be flushed after writing has failed", m.part.string()));
+  h5::QuietErrors quiet;
+  try {
+    m.write_pending();
+    m.file->flush();
+  } catch (...) {
+    m.broken = true;
+    throw;
+  }
+}
+
+RunFileRows RunWriter::rows() const {
+  RunFileRows r{series_names(), {}};
+  for (std::size_t s = 0; s < kSeriesCount; ++s)
+    r.counts.push_back(impl_->file ? impl_->file->rows(static_cast<Series>(s)) : 0);
+  return r;
 }
 
 const std::string& RunWriter::warning() const { return impl_->warning; }

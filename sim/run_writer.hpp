@@ -21,6 +21,15 @@ namespace chainscope::sim {
 // (graph/network.hpp); the writer only stores what it is given.
 using ContactNetworks = std::function<void(std::span<const ContactRecord> contacts, std::vector<std::uint8_t>& network)>;
 
+class RunReader;
+
+// Rows of each extendible dataset ("series") of a run file, in the writer's order; names
+// such as "frames/time".
+struct RunFileRows {
+  std::vector<std::string> names;
+  std::vector<std::uint64_t> counts;
+};
+
 struct RunWriterOptions {
   bool frames = true;    // store /frames positions, velocities, angles
   bool contacts = true;  // store /contacts
@@ -35,6 +44,12 @@ class RunWriter final : public EventSink {
   // another writer holds `<path>.part`, a run that did not finish left it, or it cannot be
   // created. A writer destroyed before on_start() removes the `.part` it created.
   RunWriter(std::filesystem::path path, RunWriterOptions options = {});
+  // Continues the run that `source` reads, whose file is `<path>.part` (docs/run_file.md,
+  // section 6): locks it (InputError if another writer holds it); on_start() then writes
+  // `<path>.part.resume` with `rows` of each series copied from the source, as they were at
+  // a checkpoint, and renames it over `<path>.part`; frames and events follow as in a new
+  // run. `source` must stay open until on_start() returns.
+  RunWriter(std::filesystem::path path, RunWriterOptions options, const RunReader& source, RunFileRows rows);
   ~RunWriter() override;
   RunWriter(const RunWriter&) = delete;
   RunWriter& operator=(const RunWriter&) = delete;
@@ -57,6 +72,13 @@ class RunWriter final : public EventSink {
   // on a full disk it only closes the file. Never throws; the destructor does the same
   // without a reason.
   void close_unfinished(const std::string& reason) noexcept;
+
+  // Writes what waits for the next frame (events, drag samples) and flushes the file, so
+  // that rows() covers every step delivered (for a checkpoint). Throws RuntimeFailure after
+  // a failed write.
+  void flush_pending();
+  // The rows of every series so far.
+  RunFileRows rows() const;
 
   const std::filesystem::path& final_path() const;
   std::filesystem::path part_path() const;

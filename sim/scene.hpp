@@ -115,6 +115,7 @@ struct Scene {
     bool frames{};
     bool contacts{};
     bool events{};
+    double checkpoint_interval{};  // s of wall time between checkpoints (docs/run_file.md, section 6)
   } output;
 
   // Folder of the scene file (for grains.file); empty for the built-in demo or a string.

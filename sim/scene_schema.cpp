@@ -247,6 +247,12 @@ const std::vector<SceneKey>& scene_keys() {
       {.kind = Flag{KEY(output.frames), true}, .help = "store positions, velocities and angles of every frame"},
       {.kind = Flag{KEY(output.contacts), true}, .help = "store the contacts of every frame"},
       {.kind = Flag{KEY(output.events), true}, .help = "store contact made / broken events"},
+      {.kind = Number{KEY(output.checkpoint_interval), 60.0, kNonNegative},
+       .unit = "s",
+       .help = "wall time between checkpoints in `RUN.h5.state`, from which `simulate --resume` continues a run",
+       .note = "0: after every block of steps",
+       .more = "`docs/run_file.md`, section 6",
+       .comment = "s of wall time between checkpoints (simulate --resume)"},
   };
   return keys;
 }

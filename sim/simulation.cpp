@@ -8,6 +8,7 @@
 #include <csignal>
 #include <cstring>
 #include <ctime>
+#include <random>
 
 #include "sim/blow_up_diagnosis.hpp"
 #include "sim/errors.hpp"
@@ -54,6 +55,13 @@ class Pacer {
   const ProgressFn& fn_;
   Clock::time_point start_, last_;
 };
+
+// 64 random bits as 16 hex digits: names a run apart from any other of the same scene.
+std::string new_run_id() {
+  std::random_device rd;
+  const std::uint64_t id = (static_cast<std::uint64_t>(rd()) << 32) ^ rd();
+  return fmt::format("{:016x}", id);
+}
 
 }  // namespace
 
@@ -137,6 +145,11 @@ PrepareSummary Simulation::prepare(const ProgressFn& progress) {
   world_->reset_clock();
   world_->set_intruder_moving(true);
 
+  fill_info(utc_now(), new_run_id());
+  return out;
+}
+
+void Simulation::fill_info(const std::string& created, const std::string& run_id) {
   info_.scene = scene_;
   info_.scene_toml = scene_toml_;
   info_.bodies = world_->bodies();
@@ -146,8 +159,23 @@ PrepareSummary Simulation::prepare(const ProgressFn& progress) {
       ? scene_.basal.scale * scene_.basal.intruder_dynamic * world_->intruder_mass() * scene_.basal.gravity
       : 0.0;
   info_.chainscope_version = CHAINSCOPE_VERSION;
-  info_.created = utc_now();
-  return out;
+  info_.created = created;
+  info_.run_id = run_id;
+}
+
+void Simulation::resume(const std::vector<GrainInit>& grains, double dt, const RunInfo& run,
+                        const std::function<void(World&)>& restore, const RunProgress& progress) {
+  double r_min = std::numeric_limits<double>::infinity();
+  for (const auto& g : grains) r_min = std::min(r_min, g.r);
+  rayleigh_time_ = scene_rayleigh_time(scene_, r_min);
+  dt_ = dt;
+  plan_steps(false);
+  world_ = std::make_unique<World>(scene_, grains, dt_);
+  world_->set_threading({threads_, parallel_min_});
+  restore(*world_);
+  fill_info(run.created, run.run_id);
+  start_ = progress;
+  resumed_ = true;
 }
 
 void Simulation::check_packing(const std::vector<GrainInit>& grains) const {
@@ -199,29 +227,29 @@ RunSummary Simulation::run(EventSink& sink, const ProgressFn& progress) {
   bus.subscribe(sink);
   bus.on_start(info_);
 
-  std::size_t frame_index = 0;
-  double held_sum = 0.0;
+  RunProgress p = start_;
   auto emit_frame = [&] {
-    const Frame f = w.make_frame(frame_index++);
-    held_sum += static_cast<double>(w.held_count()) / std::max<std::size_t>(1, sum.grains);
+    const Frame f = w.make_frame(static_cast<std::size_t>(p.frames++));
+    p.held_sum += static_cast<double>(w.held_count()) / std::max<std::size_t>(1, sum.grains);
     bus.on(FrameReady{f});
   };
-  emit_frame();
+  if (!resumed_) {
+    p.builds_at_start = w.neighbours().build_count();
+    p.awake_at_start = w.awake_grain_steps();
+    p.wakes_at_start = w.wake_count();
+    emit_frame();
+  }
 
-  double acc_x = 0.0, acc_y = 0.0, acc_max = 0.0, drag_sum = 0.0;
-  std::int64_t acc_n = 0, drag_n = 0;
   Pacer pacer(progress);
   const double t_end = static_cast<double>(total_steps_) * dt_;
-  const std::int64_t builds0 = w.neighbours().build_count();
-  const std::int64_t awake0 = w.awake_grain_steps(), wakes0 = w.wake_count();
-  std::int64_t idle_frames = 0;
-  std::size_t idle_contacts = 0;
   const auto t0 = Clock::now();
+  const double wall_before = p.wall_seconds;
+  auto last_checkpoint = t0;
   // Steps go to the world in blocks that end at the next due frame or after kBlock steps
   // (every step when speed.frame_skip = false: each is recorded and builds a frame); then
   // each step's events, drag and progress are handed on in order, as if stepped one by one.
   constexpr std::int64_t kBlock = 1024;
-  std::int64_t s = 1;
+  std::int64_t& s = p.next_step;
   while (s <= total_steps_) {
     const std::int64_t next_frame = (s + frame_every_ - 1) / frame_every_ * frame_every_;
     const std::int64_t last = scene_.speed.frame_skip ? std::min({total_steps_, next_frame, s + kBlock - 1}) : s;
@@ -232,46 +260,53 @@ RunSummary Simulation::run(EventSink& sink, const ProgressFn& progress) {
       const World::StepRecord& r = w.step_records()[static_cast<std::size_t>(k)];
       if (k + 1 == done && w.blow_up().detected) fail_blow_up();
       if (!frame_due && !scene_.speed.frame_skip) {
-        const Frame unused = w.make_frame(frame_index);
-        ++idle_frames;
-        idle_contacts += unused.contacts.size();
+        const Frame unused = w.make_frame(static_cast<std::size_t>(p.frames));
+        ++p.idle_frames;
+        p.idle_contacts += static_cast<std::int64_t>(unused.contacts.size());
       }
       for (std::size_t e = first_event; e < r.events_end; ++e) bus.publish(w.events()[e]);
       first_event = r.events_end;
-      acc_x += r.drag_x;
-      acc_y += r.drag_y;
-      acc_max = std::max(acc_max, std::hypot(r.drag_x, r.drag_y));
-      ++acc_n;
+      p.acc_x += r.drag_x;
+      p.acc_y += r.drag_y;
+      p.acc_max = std::max(p.acc_max, std::hypot(r.drag_x, r.drag_y));
+      ++p.acc_n;
       if (s % drag_every_ == 0) {
         DragSample d;
         d.time = r.time;
-        d.force[0] = acc_x / acc_n;
-        d.force[1] = acc_y / acc_n;
-        d.force_max = acc_max;
-        drag_sum += std::hypot(d.force[0], d.force[1]);
-        ++drag_n;
+        d.force[0] = p.acc_x / p.acc_n;
+        d.force[1] = p.acc_y / p.acc_n;
+        d.force_max = p.acc_max;
+        p.drag_sum += std::hypot(d.force[0], d.force[1]);
+        ++p.drag_n;
         bus.on(DragSampled{d});
-        acc_x = acc_y = acc_max = 0.0;
-        acc_n = 0;
+        p.acc_x = p.acc_y = p.acc_max = 0.0;
+        p.acc_n = 0;
       }
       if (s % frame_every_ == 0) emit_frame();
       pacer.tick("running", r.time, t_end, s, total_steps_);
     }
     w.clear_events();
-    if (s <= total_steps_) stop_if_asked("", s - 1);
+    if (s > total_steps_) break;
+    const bool stopping = stop_ && stop_->requested();
+    if (checkpoint_ && (stopping || seconds_since(last_checkpoint) >= checkpoint_interval_)) {
+      p.wall_seconds = wall_before + seconds_since(t0);
+      checkpoint_(p);
+      last_checkpoint = Clock::now();
+    }
+    stop_if_asked("", s - 1);
   }
-  sum.wall_seconds = seconds_since(t0);
+  sum.wall_seconds = wall_before + seconds_since(t0);
   sum.steps = total_steps_;
-  sum.frames = frame_index;
+  sum.frames = static_cast<std::size_t>(p.frames);
   sum.ns_per_grain_step = sum.grains > 0 ? 1e9 * sum.wall_seconds / (static_cast<double>(sum.steps) * sum.grains) : 0.0;
-  sum.mean_drag = drag_n > 0 ? drag_sum / drag_n : 0.0;
-  sum.neighbour_builds = w.neighbours().build_count() - builds0;
-  sum.mean_held_fraction = held_sum / std::max<std::size_t>(1, frame_index);
-  sum.awake_fraction = static_cast<double>(w.awake_grain_steps() - awake0) /
+  sum.mean_drag = p.drag_n > 0 ? p.drag_sum / p.drag_n : 0.0;
+  sum.neighbour_builds = w.neighbours().build_count() - p.builds_at_start;
+  sum.mean_held_fraction = p.held_sum / std::max<std::int64_t>(1, p.frames);
+  sum.awake_fraction = static_cast<double>(w.awake_grain_steps() - p.awake_at_start) /
                        std::max(1.0, static_cast<double>(sum.steps) * static_cast<double>(sum.grains));
-  sum.wakes = w.wake_count() - wakes0;
-  sum.idle_frames = idle_frames;
-  sum.idle_frame_contacts = idle_contacts;
+  sum.wakes = w.wake_count() - p.wakes_at_start;
+  sum.idle_frames = p.idle_frames;
+  sum.idle_frame_contacts = static_cast<std::size_t>(p.idle_contacts);
   sum.memory_bytes = w.memory_bytes();
   bus.on_finish();
   return sum;

@@ -12,6 +12,7 @@
 
 #include "sim/event_sink.hpp"
 #include "sim/packing.hpp"
+#include "sim/run_progress.hpp"
 #include "sim/stop_request.hpp"
 #include "sim/world.hpp"
 
@@ -26,6 +27,8 @@ struct ProgressInfo {
   double eta_seconds;    // wall time left, s (negative if unknown)
 };
 using ProgressFn = std::function<void(const ProgressInfo&)>;
+// Stores a checkpoint (sim/run_state.hpp) of the run at `progress`, between two blocks of steps.
+using CheckpointFn = std::function<void(const RunProgress& progress)>;
 
 struct RunSummary {
   std::int64_t steps = 0;
@@ -69,8 +72,22 @@ class Simulation {
   const RunInfo& info() const { return info_; }
   std::int64_t total_steps() const { return total_steps_; }
   double rayleigh_time() const { return rayleigh_time_; }
-  // Steps from time 0 to the end. Throws RuntimeFailure on blow-up after delivering what was complete.
+  // Instead of prepare(), for a run resumed from a checkpoint (docs/run_file.md, section 6):
+  // a world of `grains` (positions and radii) at time step `dt`, then `restore` puts the
+  // checkpoint's state into it; run() goes on from `progress`. The run info keeps the
+  // creation time and run id of `run`, the run being resumed.
+  void resume(const std::vector<GrainInit>& grains, double dt, const RunInfo& run,
+              const std::function<void(World&)>& restore, const RunProgress& progress);
+  // Steps from time 0 (or from where resume() left the run) to the end. Throws
+  // RuntimeFailure on blow-up after delivering what was complete.
   RunSummary run(EventSink& sink, const ProgressFn& progress = {});
+  // Calls `fn` between blocks of steps once `interval` seconds of wall time have passed
+  // since the run began or the last call (0: between any two blocks), and before a
+  // requested stop ends the run. Only reads the state: results do not depend on it.
+  void checkpoint_every(double interval, CheckpointFn fn) {
+    checkpoint_interval_ = interval;
+    checkpoint_ = std::move(fn);
+  }
 
   // Checked between blocks of steps (at most 1024 apart), during relaxation and while
   // packing: once requested, prepare() and run() throw Stopped after delivering every step
@@ -88,6 +105,8 @@ class Simulation {
   // The run's steps, the relaxation's (`packed` scenes) and those between records, from
   // dt; InputError when the run or the relaxation is too long to count (sim/step_count.hpp).
   void plan_steps(bool packed);
+  // The run info for the sink, of the world just built.
+  void fill_info(const std::string& created, const std::string& run_id);
   // InputError naming grains.packing_fraction if the packing cannot start a run.
   void check_packing(const std::vector<GrainInit>& grains) const;
   // Throws Stopped if a stop was requested; `phase` names the preparation phase, empty
@@ -107,6 +126,10 @@ class Simulation {
   std::unique_ptr<World> world_;
   RunInfo info_;
   const StopRequest* stop_ = nullptr;
+  RunProgress start_;  // where run() begins
+  bool resumed_ = false;
+  double checkpoint_interval_ = 0.0;
+  CheckpointFn checkpoint_;
 };
 
 }  // namespace chainscope::sim

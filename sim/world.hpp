@@ -92,6 +92,13 @@ class World {
   // Wakes a sleeping grain (before its state is changed from outside, e.g. by a test).
   void wake(std::size_t grain);
 
+  // Everything that carries over between blocks of steps, for checkpoints
+  // (WorldState::visit_state, sim/run_state.hpp).
+  template <class V>
+  void visit_state(V& v) {
+    s_.visit_state(v);
+  }
+
   // The laws in force (for tests and reports).
   const PairLaw& grain_grain_law() const { return s_.grain_grain; }
   const PairLaw& grain_wall_law() const { return s_.grain_wall; }

@@ -129,6 +129,39 @@ struct WorldState {
   std::vector<double> applied_fx, applied_fy;  // World::apply_force; empty when none was applied
 
   double time() const { return static_cast<double>(step) * dt; }
+
+  // Calls v(name, member) for everything that carries over from one block of steps to the
+  // next, in a fixed order, with v.enter(group) / v.leave() around each part: what a
+  // checkpoint stores and restores (sim/run_state.hpp), so that a resumed run continues to
+  // the last bit. The laws, the walls, the intruder's path and the threading are set from
+  // the scene; events, step records, thread slots, lanes and splits are scratch of a block.
+  template <class V>
+  void visit_state(V& v) {
+    v("dt", dt);
+    v("step", step);
+    v("intruder_moving", intruder_moving);
+    v("intruder_x", intruder.x);
+    v("intruder_y", intruder.y);
+    v("intruder_vx", intruder.vx);
+    v("intruder_vy", intruder.vy);
+    v("contacts", contacts);
+    v("awake_grain_steps", awake_grain_steps);
+    v("wakes", wakes);
+    v("update_history", update_history);
+    v("drag_x", drag_x);
+    v("drag_y", drag_y);
+    v("applied_fx", applied_fx);
+    v("applied_fy", applied_fy);
+    v.enter("grains");
+    grains.visit_state(v);
+    v.leave();
+    v.enter("neighbours");
+    neighbours.visit_state(v);
+    v.leave();
+    v.enter("sets");
+    sets.visit_state(v);
+    v.leave();
+  }
   bool all_awake() const { return sets.all_awake(grains.size()); }
   // Slots and lanes for `threads` threads.
   void reserve_thread_slots(int threads) {

@@ -1,0 +1,199 @@
+// `simulate --resume` (docs/run_file.md, section 6): a run killed at a random step, or
+// stopped by SIGTERM, and resumed, on another thread count and with sleeping on, ends with
+// every dataset of its run file equal to the last bit to those of the same scene run
+// without interruption; and what cannot be resumed is refused, naming why.
+#include <gtest/gtest.h>
+
+#include <random>
+#include <thread>
+
+#include "common/child_process.hpp"
+#include "common/cli_run.hpp"
+#include "sim/errors.hpp"
+#include "sim/run_reader.hpp"
+
+#if __has_include(<hdf5.h>)
+#include <hdf5.h>
+#else
+#include <hdf5/serial/hdf5.h>
+#endif
+
+namespace {
+
+namespace fs = std::filesystem;
+using chainscope::testing::ChildProcess;
+using chainscope::testing::CliTest;
+
+// Every dataset of an HDF5 file, by path, as its raw bytes (in the file's own type).
+std::map<std::string, std::vector<unsigned char>> datasets_of(const fs::path& file) {
+  std::map<std::string, std::vector<unsigned char>> out;
+  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  EXPECT_GE(f, 0) << file;
+  if (f < 0) return out;
+  auto visit = [](hid_t obj, const char* name, const H5O_info_t* info, void* data) -> herr_t {
+    if (info->type != H5O_TYPE_DATASET) return 0;
+    const hid_t ds = H5Dopen2(obj, name, H5P_DEFAULT);
+    const hid_t type = H5Dget_type(ds);
+    const hid_t space = H5Dget_space(ds);
+    const hssize_t n = H5Sget_simple_extent_npoints(space);
+    std::vector<unsigned char> bytes(static_cast<std::size_t>(n) * H5Tget_size(type));
+    if (n > 0) H5Dread(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data());
+    // The shape goes with the bytes: the same values in another shape are another dataset.
+    hsize_t dims[4] = {0, 0, 0, 0};
+    H5Sget_simple_extent_dims(space, dims, nullptr);
+    bytes.insert(bytes.end(), reinterpret_cast<unsigned char*>(dims), reinterpret_cast<unsigned char*>(dims + 4));
+    (*static_cast<std::map<std::string, std::vector<unsigned char>>*>(data))[name] = std::move(bytes);
+    H5Sclose(space);
+    H5Tclose(type);
+    H5Dclose(ds);
+    return 0;
+  };
+  H5Ovisit2(f, H5_INDEX_NAME, H5_ITER_NATIVE, visit, &out, H5O_INFO_BASIC);
+  H5Fclose(f);
+  return out;
+}
+
+class Resume : public CliTest {
+ protected:
+  // About 160 grains packed around the intruder in a 60 mm cell, 0.6 s of travel (187,500
+  // steps, 120 frames), sleeping on (the default), a checkpoint after every block of steps.
+  std::string scene(const std::string& extra = "") const {
+    std::ofstream(dir_ / "scene.toml") << "[cell]\nwidth = 0.06\nheight = 0.06\n"
+                                          "[grains]\npacking_fraction = 0.72\n"
+                                          "[intruder]\ndiameter = 0.01\nstart = [-0.015, 0.0]\nend = [0.015, 0.0]\n"
+                                          "speed = 0.05\n"
+                                          "[run]\nframe_interval = 0.005\nrelax_time = 0.05\n"
+                                          "[output]\ncheckpoint_interval = 0.0\n"
+                                       << extra;
+    return path("scene.toml");
+  }
+
+  // Starts `simulate` (or `--resume`) with `args`, waits until its `.part` holds `frames`
+  // frames, then sends `sig`; returns the wait status.
+  int start_and_signal(const std::vector<std::string>& args, std::size_t frames, int sig) {
+    ChildProcess child(args, dir_ / "err.txt");
+    std::size_t seen = 0;
+    for (int tries = 0; tries < 6000 && seen < frames && child.running(); ++tries) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      try {
+        seen = chainscope::sim::RunReader(dir_ / "cut.h5.part").frame_count();
+      } catch (const chainscope::sim::InputError&) {
+      }
+    }
+    ::kill(child.pid(), sig);
+    return child.wait();
+  }
+
+  void expect_same_datasets(const fs::path& a, const fs::path& b) {
+    const auto da = datasets_of(a), db = datasets_of(b);
+    ASSERT_FALSE(da.empty());
+    ASSERT_EQ(da.size(), db.size());
+    for (const auto& [name, bytes] : da) {
+      ASSERT_TRUE(db.count(name)) << name;
+      EXPECT_TRUE(bytes == db.at(name)) << name << " differs";
+    }
+  }
+
+  // A frame count between 5 and 100 of the 120, drawn afresh each run and printed.
+  static std::size_t random_frame() {
+    std::random_device rd;
+    const std::size_t k = 5 + rd() % 96;
+    std::cout << "interrupted at frame " << k << "\n";
+    return k;
+  }
+};
+
+TEST_F(Resume, KilledTwiceAndResumedOnOtherThreadCountsGivesTheUninterruptedDatasets) {
+  const std::string s = scene();
+  const auto full = run("simulate " + s + " -o " + path("full.h5") + " --threads 1");
+  ASSERT_EQ(full.exit_code, 0) << full.err;
+
+  const std::size_t first = random_frame();
+  const int killed = start_and_signal({"simulate", s, "-o", path("cut.h5"), "--threads", "2"}, first, SIGKILL);
+  ASSERT_TRUE(WIFSIGNALED(killed)) << "the run ended before it was killed";
+  ASSERT_TRUE(fs::exists(dir_ / "cut.h5.state"));
+  // The resumed run is killed in turn, later on.
+  const std::size_t second = std::min<std::size_t>(first + 10, 115);
+  const int killed_again = start_and_signal({"simulate", "--resume", path("cut.h5.part"), "--threads", "1"}, second,
+                                            SIGKILL);
+  ASSERT_TRUE(WIFSIGNALED(killed_again)) << "the resumed run ended before it was killed";
+
+  const auto resumed = run("simulate --resume " + path("cut.h5.part") + " --threads 2");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_NE(resumed.out.find("resuming: "), std::string::npos) << resumed.out;
+  EXPECT_TRUE(fs::exists(dir_ / "cut.h5"));
+  EXPECT_FALSE(fs::exists(dir_ / "cut.h5.part"));
+  EXPECT_FALSE(fs::exists(dir_ / "cut.h5.state")) << "a finished run keeps no checkpoint";
+  EXPECT_TRUE(fs::exists(dir_ / "cut.xmf"));
+  expect_same_datasets(dir_ / "full.h5", dir_ / "cut.h5");
+  // The summary covers the whole run.
+  const auto summary = [](const std::string& out) { return out.substr(out.find("done: ")); };
+  const auto drop_wall = [](const std::string& text) { return text.substr(text.find("mean drag")); };
+  EXPECT_EQ(drop_wall(summary(full.out)).substr(0, 120), drop_wall(summary(resumed.out)).substr(0, 120));
+}
+
+TEST_F(Resume, StoppedBySigtermAndResumedGivesTheUninterruptedDatasets) {
+  const std::string s = scene();
+  ASSERT_EQ(run("simulate " + s + " -o " + path("full.h5") + " --threads 2").exit_code, 0);
+  const int stopped = start_and_signal({"simulate", s, "-o", path("cut.h5"), "--threads", "2"}, random_frame(), SIGTERM);
+  ASSERT_TRUE(WIFEXITED(stopped));
+  ASSERT_EQ(WEXITSTATUS(stopped), 128 + SIGTERM);
+  EXPECT_NE(chainscope::test::slurp(dir_ / "err.txt").find("--resume"), std::string::npos);
+  const auto resumed = run("simulate --resume " + path("cut.h5.part") + " --threads 1");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  expect_same_datasets(dir_ / "full.h5", dir_ / "cut.h5");
+}
+
+TEST_F(Resume, RefusesWhatCannotBeResumedNamingWhy) {
+  const std::string s = scene();
+  ASSERT_EQ(run("simulate " + s + " -o " + path("done.h5") + " --threads 1").exit_code, 0);
+  auto r = run("simulate --resume " + path("done.h5.part"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("the run finished into"), std::string::npos) << r.err;
+  r = run("simulate --resume " + path("done.h5"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("give the .part file"), std::string::npos) << r.err;
+
+  // Stopped before its first checkpoint (one a minute of wall time).
+  const int stopped = start_and_signal(
+      {"simulate", s, "-o", path("cut.h5"), "--threads", "1", "--set", "output.checkpoint_interval=600"}, 3, SIGKILL);
+  ASSERT_TRUE(WIFSIGNALED(stopped));
+  r = run("simulate --resume " + path("cut.h5.part"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("no checkpoint beside it"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::exists(dir_ / "cut.h5.part")) << "a refused resume keeps the .part";
+
+  // A checkpoint of another run of the same name.
+  fs::remove(dir_ / "cut.h5.part");
+  ASSERT_TRUE(WIFSIGNALED(start_and_signal({"simulate", s, "-o", path("cut.h5"), "--threads", "1"}, 3, SIGKILL)));
+  fs::copy_file(dir_ / "cut.h5.state", dir_ / "first.state");
+  fs::remove(dir_ / "cut.h5.part");
+  ASSERT_TRUE(WIFSIGNALED(start_and_signal({"simulate", s, "-o", path("cut.h5"), "--threads", "1"}, 3, SIGKILL)));
+  fs::copy_file(dir_ / "first.state", dir_ / "cut.h5.state", fs::copy_options::overwrite_existing);
+  r = run("simulate --resume " + path("cut.h5.part"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("is the checkpoint of another run"), std::string::npos) << r.err;
+
+  // The resumed run is the run as it began: no scene, --set, -o or --analyze.
+  for (const std::string& extra : {" " + s, std::string(" --set run.dt=1e-6"), std::string(" -o other.h5"),
+                                   std::string(" --analyze fabric")}) {
+    r = run("simulate --resume " + path("cut.h5.part") + extra);
+    EXPECT_EQ(r.exit_code, 1) << extra;
+    EXPECT_NE(r.err.find("--resume"), std::string::npos) << r.err;
+  }
+}
+
+TEST_F(Resume, RefusesARunThatBlewUp) {
+  // The intruder at 1 m/s jams a packed 50 mm cell until run.max_overlap: resuming would
+  // only repeat the failure.
+  const auto r = run("simulate --set cell.width=0.05 --set cell.height=0.05 --set intruder.start=[-0.01,0] "
+                     "--set intruder.end=[0.01,0] --set run.relax_time=0.3 --set intruder.speed=1 "
+                     "--set run.duration=0.02 --set output.checkpoint_interval=0 --threads 1 -o " + path("fast.h5"));
+  ASSERT_EQ(r.exit_code, 2) << r.out << r.err;
+  ASSERT_TRUE(fs::exists(dir_ / "fast.h5.part"));
+  const auto again = run("simulate --resume " + path("fast.h5.part"));
+  EXPECT_EQ(again.exit_code, 1);
+  EXPECT_NE(again.err.find("it would fail the same way again"), std::string::npos) << again.err;
+}
+
+}  // namespace
