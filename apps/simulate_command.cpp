@@ -13,13 +13,13 @@
 #include "apps/output_file_check.hpp"
 #include "apps/report_drag.hpp"
 #include "apps/report_fabric.hpp"
+#include "apps/resumable_run.hpp"
+#include "apps/run_checkpoints.hpp"
 #include "demo_scene.hpp"
 #include "apps/progress_line.hpp"
 #include "apps/run_writer_options.hpp"
 #include "apps/stop_on_signals.hpp"
 #include "sim/errors.hpp"
-#include "sim/run_reader.hpp"
-#include "sim/run_state.hpp"
 #include "sim/run_writer.hpp"
 #include "sim/scene_loader.hpp"
 #include "sim/simulation.hpp"
@@ -151,44 +151,13 @@ void print_summary(const sim::RunSummary& s, const sim::RunInfo& info, const sim
   if (std::filesystem::exists(sim::xdmf_path(out))) fmt::print("ParaView: {}\n", sim::xdmf_path(out).string());
 }
 
-// Stores a checkpoint of the run at every call (sim/run_state.hpp). One that cannot be
-// written is said once: the run goes on, and a resume starts from the one before.
-class Checkpoints {
- public:
-  Checkpoints(sim::RunWriter& writer, sim::Simulation& simulation)
-      : writer_(writer), simulation_(simulation), path_(sim::run_state_path(writer.final_path())) {}
-
-  void operator()(const sim::RunProgress& progress) {
-    writer_.flush_pending();
-    const sim::RunInfo& info = simulation_.info();
-    const sim::RunCheckpoint c{info.run_id, info.scene_toml, CHAINSCOPE_VERSION, progress, writer_.rows()};
-    try {
-      sim::write_run_state(path_, c, simulation_.world());
-    } catch (const sim::RuntimeFailure& e) {
-      std::error_code ec;
-      std::filesystem::remove(std::filesystem::path(path_.string() + ".tmp"), ec);
-      if (!warned_)
-        fmt::print(stderr, "chainscope: warning: {}; the run goes on, and --resume would continue it from {}\n",
-                   e.what(), std::filesystem::exists(path_, ec) ? "the checkpoint before" : "nowhere (rerun it)");
-      warned_ = true;
-    }
-  }
-  const std::filesystem::path& path() const { return path_; }
-
- private:
-  sim::RunWriter& writer_;
-  sim::Simulation& simulation_;
-  std::filesystem::path path_;
-  bool warned_ = false;
-};
-
 // Runs a prepared (or resumed) simulation into the writer and the analyses, with
 // checkpoints, and prints the summary. `prepare` is called first, inside the same error
 // handling (it may be stopped by a signal).
 void execute(sim::Simulation& simulation, sim::RunWriter& writer, std::vector<std::unique_ptr<sim::EventSink>>& analyses,
              const sim::Scene& scene, ProgressLine& progress, const std::function<void()>& prepare) {
-  Checkpoints checkpoints(writer, simulation);
-  simulation.checkpoint_every(scene.output.checkpoint_interval, std::ref(checkpoints));
+  RunCheckpoints checkpoints(writer, simulation);
+  checkpoints.attach(scene.output.checkpoint_interval);
   sim::RunSummary summary;
   const std::string part = writer.part_path().string();
   try {
@@ -213,8 +182,7 @@ void execute(sim::Simulation& simulation, sim::RunWriter& writer, std::vector<st
     throw;
   }
   progress.clear();
-  std::error_code ec;
-  std::filesystem::remove(checkpoints.path(), ec);  // the run is whole: nothing to resume
+  checkpoints.remove();  // the run is whole: nothing to resume
   if (!writer.warning().empty()) fmt::print(stderr, "chainscope: warning: {}\n", writer.warning());
   print_summary(summary, simulation.info(), scene, writer.final_path());
   // The run file is complete; an in-situ chain report that could not be written is the
@@ -265,58 +233,23 @@ void resume_simulate(const SimulateOptions& o) {
     throw sim::InputError(fmt::format("--resume {}: --analyze needs the whole run; run fabric, drag or track-chains "
                                       "on the finished run file",
                                       o.resume));
-  const std::filesystem::path out = sim::run_file_of_part(o.resume);
-  if (out.empty())
-    throw sim::InputError(fmt::format("--resume {}: give the .part file that a run which did not finish left "
-                                      "(RUN.h5.part)",
-                                      o.resume));
-  std::error_code ec;
-  if (!std::filesystem::exists(o.resume, ec) && std::filesystem::exists(out, ec))
-    throw sim::InputError(fmt::format("--resume {}: no such file; the run finished into {}, there is nothing to continue",
-                                      o.resume, out.string()));
-  const sim::RunReader source(o.resume);
-  if (source.complete())
-    throw sim::InputError(fmt::format("--resume {}: the run finished; there is nothing to continue", o.resume));
-  if (source.stop_reason().rfind("blow-up", 0) == 0)
-    throw sim::InputError(fmt::format("--resume {}: the run failed ({}); it would fail the same way again: change the "
-                                      "scene and rerun it",
-                                      o.resume, source.stop_reason()));
-  if (!std::filesystem::exists(sim::run_state_path(out), ec))
-    throw sim::InputError(fmt::format("--resume {}: no checkpoint beside it ({}): the run ended before its first one, "
-                                      "output.checkpoint_interval = {} s of wall time after it began; delete {} and "
-                                      "rerun the scene",
-                                      o.resume, sim::run_state_path(out).string(),
-                                      source.info().scene.output.checkpoint_interval, o.resume));
-  const sim::RunStateFile state(sim::run_state_path(out));
-  const sim::RunCheckpoint& c = state.checkpoint();
-  if (source.info().run_id.empty() || c.run_id != source.info().run_id || c.scene_toml != source.info().scene_toml)
-    throw sim::InputError(fmt::format("--resume {}: {} is the checkpoint of another run (run_id {}, this one {}); "
-                                      "delete {} and rerun the scene",
-                                      o.resume, sim::run_state_path(out).string(), c.run_id, source.info().run_id,
-                                      o.resume));
-  if (c.chainscope_version != CHAINSCOPE_VERSION || source.info().chainscope_version != CHAINSCOPE_VERSION)
-    throw sim::InputError(fmt::format("--resume {}: written by chainscope {}, this is {}; resume it with the "
-                                      "chainscope that began it",
-                                      o.resume, source.info().chainscope_version, CHAINSCOPE_VERSION));
-  sim::Scene scene = source.info().scene;
+  const ResumableRun resumable(o.resume);
+  sim::Scene scene = resumable.scene();
   if (o.threads_given) {
     check_thread_count(o.threads);
     scene.run.threads = o.threads;
   }
-  sim::RunWriter writer(out, run_writer_options(scene), source, c.rows);
+  const auto writer = resumable.writer(run_writer_options(scene));
   std::vector<std::unique_ptr<sim::EventSink>> analyses;
   sim::StopRequest stop;
   const StopOnSignals on_signals(stop);
   ProgressLine progress;
-  sim::Simulation simulation(scene, c.scene_toml, scene.run.threads);
-  simulation.stop_on(&stop);
-  simulation.resume(state.grains(), source.info().dt, source.info(), [&](sim::World& w) { state.restore(w); },
-                    c.progress);
-  const std::int64_t step = c.progress.next_step - 1;
-  fmt::print("resuming: {} at step {} of {} (t = {:.6g} s), {} frames kept; {} threads\n", o.resume, step,
-             simulation.total_steps(), static_cast<double>(step) * source.info().dt, c.progress.frames,
-             simulation.threads());
-  execute(simulation, writer, analyses, scene, progress, [] {});
+  const auto simulation = resumable.simulation(scene.run.threads);
+  simulation->stop_on(&stop);
+  fmt::print("resuming: {} at step {} of {} (t = {:.6g} s), {} frames kept; {} threads\n", o.resume, resumable.step(),
+             simulation->total_steps(), static_cast<double>(resumable.step()) * simulation->info().dt,
+             resumable.checkpoint().progress.frames, simulation->threads());
+  execute(*simulation, *writer, analyses, scene, progress, [] {});
 }
 
 }  // namespace

@@ -4,13 +4,16 @@
 
 #include <chrono>
 #include <cstdio>
+#include <algorithm>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "apps/csv_table.hpp"
 #include "apps/report_csv.hpp"
 #include "apps/reported_run.hpp"
 #include "sim/errors.hpp"
+#include "sim/run_state.hpp"
 #include "sim/scene_loader.hpp"
 #include "sim/simulation.hpp"
 #include "sim/whole_file.hpp"
@@ -50,6 +53,21 @@ bool sweep_run_finished(const fs::path& folder, const std::string& scene_toml) {
   return true;
 }
 
+bool resumable_attempt(const fs::path& folder, const std::string& scene_toml) {
+  std::error_code ec;
+  return fs::exists(folder / "run.h5.part", ec) && fs::exists(sim::run_state_path(folder / "run.h5"), ec) &&
+         read_text(folder / kScene) == scene_toml;
+}
+
+void clear_for_resume(const fs::path& folder) {
+  const std::vector<fs::path> kept{folder / kScene, folder / "run.h5.part", sim::run_state_path(folder / "run.h5")};
+  std::error_code ec;
+  std::vector<fs::path> gone;
+  for (const auto& entry : fs::directory_iterator(folder, ec))
+    if (std::find(kept.begin(), kept.end(), entry.path()) == kept.end()) gone.push_back(entry.path());
+  for (const auto& p : gone) fs::remove_all(p, ec);
+}
+
 void prepare_run_folder(const fs::path& folder) {
   std::error_code ec;
   fs::remove_all(folder, ec);
@@ -62,10 +80,23 @@ std::string run_sweep_run(const SweepPlan& plan, const SweepRun& run, const fs::
   const fs::path dir = root / run.folder;
   const auto start = std::chrono::steady_clock::now();
   try {
-    prepare_run_folder(dir);
-    if (!sim::write_whole_file(dir / kScene, run.scene_toml))
-      throw sim::InputError(fmt::format("cannot write {}", (dir / kScene).string()));
-    const sim::RunSummary summary = simulate(plan, run, dir);
+    std::optional<sim::RunSummary> resumed;
+    if (resumable_attempt(dir, run.scene_toml)) {
+      try {
+        clear_for_resume(dir);
+        resumed = resume_with_reports(dir, plan.threads, true);
+        fmt::print("sweep: rank {}: {} resumed from its checkpoint\n", rank, run.folder.string());
+      } catch (const sim::InputError& e) {
+        fmt::print(stderr, "sweep: rank {}: {} cannot be resumed ({}); it runs again from the start\n", rank,
+                   run.folder.string(), e.what());
+      }
+    }
+    if (!resumed) {
+      prepare_run_folder(dir);
+      if (!sim::write_whole_file(dir / kScene, run.scene_toml))
+        throw sim::InputError(fmt::format("cannot write {}", (dir / kScene).string()));
+    }
+    const sim::RunSummary summary = resumed ? *resumed : simulate(plan, run, dir);
     const RunMetrics m = read_run_metrics(dir);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     {

@@ -1,6 +1,7 @@
 // One run of a sweep in its folder DIR/<case>/seed-<k> (docs/sweep.md): the simulation with
 // the drag, fabric and chain reports in-situ (the files `simulate --analyze` writes there),
-// then metrics.csv, written last: a run is finished once its metrics.csv is there.
+// then metrics.csv, written last: a run is finished once its metrics.csv is there. A run
+// that was killed is resumed from its last checkpoint when it has one.
 #pragma once
 #include <filesystem>
 #include <string>
@@ -16,10 +17,13 @@ namespace chainscope::apps {
 // another scene (the sweep file changed under it), naming the folder.
 bool sweep_run_finished(const std::filesystem::path& folder, const std::string& scene_toml);
 
-// Readies the folder of a run that has not finished. A killed attempt leaves run.h5.part and
-// partial reports; today they are removed and the run starts again from scratch. This is
-// the one place where resuming plugs in: with `simulate --resume`, a folder holding a
-// readable run.h5.part will continue from its last frame instead.
+// True if `folder` holds a killed attempt of the run to continue: run.h5.part with its
+// checkpoint run.h5.state (docs/run_file.md, section 6), of this scene.
+bool resumable_attempt(const std::filesystem::path& folder, const std::string& scene_toml);
+// Before a resume: removes what the killed attempt's in-situ reports left (they are made
+// again from the finished run file), keeping the scene, the `.part` and its checkpoint.
+void clear_for_resume(const std::filesystem::path& folder);
+// Readies the folder of a run that starts from scratch: empty, created.
 void prepare_run_folder(const std::filesystem::path& folder);
 
 // Runs `run` of `plan` under `root` as rank `rank`. Never throws: a run that fails leaves

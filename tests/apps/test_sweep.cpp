@@ -10,11 +10,15 @@
 #include <fstream>
 #include <map>
 #include <set>
+#include <thread>
 
 #include "apps/csv_table.hpp"
 #include "apps/run_metrics.hpp"
 #include "apps/sweep_plan.hpp"
+#include "common/child_process.hpp"
+#include "common/run_datasets.hpp"
 #include "common/tool_test.hpp"
+#include "sim/run_reader.hpp"
 #include "sim/errors.hpp"
 
 namespace {
@@ -159,6 +163,38 @@ TEST_F(Sweep, SummaryIsTheEnsembleOfTheRunsAndARerunSkipsFinishedRuns) {
   EXPECT_EQ(stale.exit_code, 1);
   EXPECT_NE(stale.err.find("another scene"), std::string::npos) << stale.err;
   EXPECT_EQ(slurp(out / "summary.csv"), before);
+}
+
+// A run killed after a checkpoint is resumed by the next attempt (docs/run_file.md,
+// section 6): its run file equals an uninterrupted run's dataset for dataset, its reports
+// (made again from the finished file) and its metrics are the same.
+TEST_F(Sweep, AKilledRunIsResumedFromItsCheckpointToTheSameResults) {
+  std::ofstream(tiny_scene(), std::ios::app) << "[output]\ncheckpoint_interval = 0.0\n";
+  sweep_file("scene = \"tiny.toml\"\nseeds = 1\n[vary]\n\"intruder.speed\" = [0.01]\n");
+  ASSERT_EQ(run(words({chainscope_binary(), "sweep sweep.toml -o whole"})).exit_code, 0);
+  const fs::path run_dir = fs::path("intruder.speed=0.01") / "seed-1";
+  {
+    ChildProcess child({"sweep", (dir_ / "sweep.toml").string(), "-o", (dir_ / "cut").string()}, dir_ / "err.txt");
+    std::size_t frames = 0;
+    for (int tries = 0; tries < 6000 && frames < 8 && child.running(); ++tries) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      try {
+        frames = chainscope::sim::RunReader(dir_ / "cut" / run_dir / "run.h5.part").frame_count();
+      } catch (const chainscope::sim::InputError&) {
+      }
+    }
+    ::kill(child.pid(), SIGKILL);
+    ASSERT_TRUE(WIFSIGNALED(child.wait())) << "the sweep ended before it was killed";
+  }
+  ASSERT_TRUE(fs::exists(dir_ / "cut" / run_dir / "run.h5.state"));
+  const CommandResult again = run(words({chainscope_binary(), "sweep sweep.toml -o cut"}));
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_NE(again.out.find("resumed from its checkpoint"), std::string::npos) << again.out;
+  expect_same_datasets(dir_ / "whole" / run_dir / "run.h5", dir_ / "cut" / run_dir / "run.h5");
+  for (const char* report : {"drag/drag_summary.csv", "drag/drag.csv", "fabric/fabric_summary.csv", "chains/chains.csv"})
+    EXPECT_EQ(slurp(dir_ / "whole" / run_dir / report), slurp(dir_ / "cut" / run_dir / report)) << report;
+  EXPECT_EQ(slurp(dir_ / "whole" / "summary.csv"), slurp(dir_ / "cut" / "summary.csv"));
+  EXPECT_FALSE(fs::exists(dir_ / "cut" / run_dir / "run.h5.state"));
 }
 
 TEST_F(Sweep, ThreeMpiRanksShareTheRunsAndGiveTheSameSummary) {
