@@ -586,6 +586,26 @@ struct RunWriter::Impl {
                                        file.string(), bytes, std::strerror(err), what));
   }
 
+  // The names the run writes and renames onto, checked before anything is created.
+  void check_names() const {
+    if (path.empty()) throw InputError("cannot write a run file without a name; give one such as run.h5 with -o");
+    const std::filesystem::path dir = path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path();
+    std::error_code ec;
+    if (!std::filesystem::is_directory(dir, ec))
+      throw InputError(fmt::format("cannot write run file '{}': folder '{}' does not exist; create it or choose "
+                                   "another output path with -o",
+                                   path.string(), dir.string()));
+    if (std::filesystem::is_directory(path, ec))
+      throw InputError(fmt::format("cannot write run file '{}': it is a folder; give a file name such as run.h5",
+                                   path.string()));
+    // The run ends with renames onto these names: never onto a device, a pipe or a folder.
+    for (const std::filesystem::path& p : {path, part})
+      if (std::filesystem::exists(p, ec) && !std::filesystem::is_regular_file(p, ec))
+        throw InputError(fmt::format("cannot write run file '{}': '{}' exists and is not a regular file, and the run "
+                                     "would replace it; choose another output path with -o",
+                                     path.string(), p.string()));
+  }
+
   // A resumed run's start: `<path>.part.resume` gets the layout and the checkpoint's rows
   // of the source, and replaces `<path>.part` (whose lock is held) once it is in SWMR mode.
   // A resume killed before the rename leaves the source as it was.
@@ -670,22 +690,7 @@ RunWriter::RunWriter(std::filesystem::path path, RunWriterOptions options) : imp
   m.part = m.path;
   m.part += ".part";
   m.options = options;
-  if (m.path.empty()) throw InputError("cannot write a run file without a name; give one such as run.h5 with -o");
-  const std::filesystem::path dir = m.path.parent_path().empty() ? std::filesystem::path(".") : m.path.parent_path();
-  std::error_code ec;
-  if (!std::filesystem::is_directory(dir, ec))
-    throw InputError(fmt::format("cannot write run file '{}': folder '{}' does not exist; create it or choose "
-                                 "another output path with -o",
-                                 m.path.string(), dir.string()));
-  if (std::filesystem::is_directory(m.path, ec))
-    throw InputError(fmt::format("cannot write run file '{}': it is a folder; give a file name such as run.h5",
-                                 m.path.string()));
-  // The run ends with renames onto these names: never onto a device, a pipe or a folder.
-  for (const std::filesystem::path& p : {m.path, m.part})
-    if (std::filesystem::exists(p, ec) && !std::filesystem::is_regular_file(p, ec))
-      throw InputError(fmt::format("cannot write run file '{}': '{}' exists and is not a regular file, and the run "
-                                   "would replace it; choose another output path with -o",
-                                   m.path.string(), p.string()));
+  m.check_names();
   m.lock = PartLock(m.part);
   h5::QuietErrors quiet;
   h5::Handle fid = create_file(m.part, true);
@@ -706,6 +711,7 @@ RunWriter::RunWriter(std::filesystem::path path, RunWriterOptions options, const
   m.options = options;
   m.source = &source;
   m.resume_rows = std::move(rows);
+  m.check_names();
   m.lock = PartLock(m.part, PartLock::Existing{});
   m.lock.name_process();
 }

@@ -250,6 +250,7 @@ RunSummary Simulation::run(EventSink& sink, const ProgressFn& progress) {
   // each step's events, drag and progress are handed on in order, as if stepped one by one.
   constexpr std::int64_t kBlock = 1024;
   std::int64_t& s = p.next_step;
+  const std::int64_t done_before = s - 1;  // steps of the run before this process (resumed)
   while (s <= total_steps_) {
     const std::int64_t next_frame = (s + frame_every_ - 1) / frame_every_ * frame_every_;
     const std::int64_t last = scene_.speed.frame_skip ? std::min({total_steps_, next_frame, s + kBlock - 1}) : s;
@@ -283,7 +284,7 @@ RunSummary Simulation::run(EventSink& sink, const ProgressFn& progress) {
         p.acc_n = 0;
       }
       if (s % frame_every_ == 0) emit_frame();
-      pacer.tick("running", r.time, t_end, s, total_steps_);
+      pacer.tick("running", r.time, t_end, s - done_before, total_steps_ - done_before);
     }
     w.clear_events();
     if (s > total_steps_) break;

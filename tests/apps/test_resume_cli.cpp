@@ -4,6 +4,8 @@
 // without interruption; and what cannot be resumed is refused, naming why.
 #include <gtest/gtest.h>
 
+#include <sys/resource.h>
+
 #include <random>
 #include <thread>
 
@@ -96,6 +98,24 @@ TEST_F(Resume, StoppedBySigtermAndResumedGivesTheUninterruptedDatasets) {
   ASSERT_TRUE(WIFEXITED(stopped));
   ASSERT_EQ(WEXITSTATUS(stopped), 128 + SIGTERM);
   EXPECT_NE(chainscope::test::slurp(dir_ / "err.txt").find("--resume"), std::string::npos);
+  const auto resumed = run("simulate --resume " + path("cut.h5.part") + " --threads 1");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  expect_same_datasets(dir_ / "full.h5", dir_ / "cut.h5");
+}
+
+// A run stopped by a file size limit (as by a full disk: docs/run_file.md, section 3) goes on
+// once the limit is lifted.
+TEST_F(Resume, StoppedByAFileSizeLimitAndResumedGivesTheUninterruptedDatasets) {
+  const std::string s = scene();
+  ASSERT_EQ(run("simulate " + s + " -o " + path("full.h5") + " --threads 1").exit_code, 0);
+  ChildProcess child({"simulate", s, "-o", path("cut.h5"), "--threads", "2"}, dir_ / "err.txt", [] {
+    const rlimit limit{400 * 1024, 400 * 1024};
+    ::setrlimit(RLIMIT_FSIZE, &limit);
+  });
+  const int status = child.wait();
+  ASSERT_TRUE(WIFEXITED(status));
+  ASSERT_EQ(WEXITSTATUS(status), 2) << chainscope::test::slurp(dir_ / "err.txt");
+  EXPECT_NE(chainscope::test::slurp(dir_ / "err.txt").find("File too large"), std::string::npos);
   const auto resumed = run("simulate --resume " + path("cut.h5.part") + " --threads 1");
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
   expect_same_datasets(dir_ / "full.h5", dir_ / "cut.h5");
