@@ -61,6 +61,17 @@ inline Handle attribute(hid_t id) { return {id, H5Aclose}; }
 inline Handle type(hid_t id) { return {id, H5Tclose}; }
 inline Handle plist(hid_t id) { return {id, H5Pclose}; }
 
+// Writes a scalar attribute holding `value` as a variable-length UTF-8 string (h5py reads
+// it as str); false if HDF5 refused.
+inline bool write_string_attribute(hid_t obj, const char* name, const std::string& value) {
+  Handle t = type(H5Tcopy(H5T_C_S1));
+  if (H5Tset_size(t, H5T_VARIABLE) < 0 || H5Tset_cset(t, H5T_CSET_UTF8) < 0) return false;
+  Handle sp = space(H5Screate(H5S_SCALAR));
+  Handle a = attribute(H5Acreate2(obj, name, t, sp, H5P_DEFAULT, H5P_DEFAULT));
+  const char* p = value.c_str();
+  return a.valid() && H5Awrite(a, t, &p) >= 0;
+}
+
 // One error's description on one line. HDF5's file drivers describe a failed system call
 // at length (time, file name, descriptor, buffer, sizes): of that, keep the system's error
 // message, e.g. "No space left on device".

@@ -161,22 +161,13 @@ void visit_checkpoint(V& v, RunCheckpoint& c) {
   v("rows", c.rows.counts);
 }
 
-void write_string_attribute(hid_t obj, const char* name, const std::string& value) {
-  h5::Handle t = h5::type(H5Tcopy(H5T_C_S1));
-  H5Tset_size(t, H5T_VARIABLE);
-  H5Tset_cset(t, H5T_CSET_UTF8);
-  h5::Handle sp = h5::space(H5Screate(H5S_SCALAR));
-  h5::Handle a = h5::attribute(H5Acreate2(obj, name, t, sp, H5P_DEFAULT, H5P_DEFAULT));
-  const char* p = value.c_str();
-  if (!a.valid() || H5Awrite(a, t, &p) < 0) throw RuntimeFailure(fmt::format("attribute {}", name));
-}
-
-// A root attribute as text; nullopt-like empty with `found` false when it is missing.
+// A root attribute's text into `out`; false if it is missing or not one variable-length string.
 bool read_string_attribute(hid_t obj, const char* name, std::string& out) {
   if (H5Aexists(obj, name) <= 0) return false;
   h5::Handle a = h5::attribute(H5Aopen(obj, name, H5P_DEFAULT));
   h5::Handle t = h5::type(H5Aget_type(a));
-  if (H5Tget_class(t) != H5T_STRING || H5Tis_variable_str(t) <= 0) return false;
+  h5::Handle sp = h5::space(H5Aget_space(a));
+  if (H5Tget_class(t) != H5T_STRING || H5Tis_variable_str(t) <= 0 || H5Sget_simple_extent_npoints(sp) != 1) return false;
   h5::Handle mt = h5::type(H5Tcopy(H5T_C_S1));
   H5Tset_size(mt, H5T_VARIABLE);
   H5Tset_cset(mt, H5Tget_cset(t));
@@ -213,19 +204,18 @@ void write_run_state(const std::filesystem::path& path, const RunCheckpoint& che
     h5::Handle file = h5::file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
     if (!file.valid())
       throw RuntimeFailure(fmt::format("cannot create state file '{}' ({})", tmp.string(), h5::error_stack_text()));
-    try {
-      write_string_attribute(file, "format", kFormatName);
-      const int version = kFormatVersion;
-      h5::Handle sp = h5::space(H5Screate(H5S_SCALAR));
-      h5::Handle a = h5::attribute(H5Acreate2(file, "format_version", H5T_STD_I32LE, sp, H5P_DEFAULT, H5P_DEFAULT));
-      if (!a.valid() || H5Awrite(a, H5T_NATIVE_INT, &version) < 0) throw RuntimeFailure("attribute format_version");
-      write_string_attribute(file, "chainscope_version", checkpoint.chainscope_version);
-      write_string_attribute(file, "run_id", checkpoint.run_id);
-      write_string_attribute(file, "scene_toml", checkpoint.scene_toml);
-      write_string_attribute(file, "series", joined(checkpoint.rows.names));
-    } catch (const RuntimeFailure& e) {
-      throw RuntimeFailure(fmt::format("writing state file '{}': {} ({})", tmp.string(), e.what(), h5::error_stack_text()));
-    }
+    const int version = kFormatVersion;
+    h5::Handle sp = h5::space(H5Screate(H5S_SCALAR));
+    h5::Handle a = h5::attribute(H5Acreate2(file, "format_version", H5T_STD_I32LE, sp, H5P_DEFAULT, H5P_DEFAULT));
+    if (!h5::write_string_attribute(file, "format", kFormatName) || !a.valid() ||
+        H5Awrite(a, H5T_NATIVE_INT, &version) < 0 ||
+        !h5::write_string_attribute(file, "chainscope_version", checkpoint.chainscope_version) ||
+        !h5::write_string_attribute(file, "run_id", checkpoint.run_id) ||
+        !h5::write_string_attribute(file, "scene_toml", checkpoint.scene_toml) ||
+        !h5::write_string_attribute(file, "series", joined(checkpoint.rows.names)))
+      throw RuntimeFailure(fmt::format("writing state file '{}': its root attributes ({})", tmp.string(),
+                                       h5::error_stack_text()));
+    a.reset();
     StateWriter w(file, tmp);
     RunCheckpoint c = checkpoint;
     visit_checkpoint(w, c);

@@ -3,7 +3,7 @@
 // continues a run that was killed, stopped or failed for disk space so that its datasets
 // end as an uninterrupted run's. It holds the world's state (WorldState::visit_state), the
 // run loop's progress (RunProgress) and the rows of each run-file series at that moment,
-// with what names the run it belongs to (its creation time and scene).
+// with what names the run it belongs to (its run id and scene).
 #pragma once
 #include <cstdint>
 #include <filesystem>

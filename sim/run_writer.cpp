@@ -277,14 +277,7 @@ class RunFile {
   }
 
   void attr_string(hid_t obj, const char* name, const std::string& value) {
-    h5::Handle t = h5::type(H5Tcopy(H5T_C_S1));
-    check(H5Tset_size(t, H5T_VARIABLE), "string type");
-    check(H5Tset_cset(t, H5T_CSET_UTF8), "string type");
-    h5::Handle sp = h5::space(H5Screate(H5S_SCALAR));
-    h5::Handle a = h5::attribute(check_id(H5Acreate2(obj, name, t, sp, H5P_DEFAULT, H5P_DEFAULT),
-                                          fmt::format("cannot create attribute {}", name)));
-    const char* p = value.c_str();
-    check(H5Awrite(a, t, &p), name);
+    if (!h5::write_string_attribute(obj, name, value)) fail(fmt::format("cannot write attribute {}", name));
   }
   void attr_scalar(hid_t obj, const char* name, hid_t file_type, hid_t mem_type, const void* value) {
     h5::Handle sp = h5::space(H5Screate(H5S_SCALAR));
