@@ -60,7 +60,7 @@ struct ChainReport::Impl final : tracking::ChainListener {
   tracking::CreepCollector creep;
   tracking::BreakDragCollector drag;
   sim::RunInfo info;
-  double t_c = kNaN;  // s, d_g / V0
+  double t_c = kNaN;  // s, d_g / V0 with V0 the intruder's mean speed over the frames (set at the end)
   std::map<std::uint64_t, tracking::ChainRecord> chains;  // by id, final at break / end
 
   // Snapshots of the force network for the per-chain figures: formation frames not yet
@@ -85,11 +85,7 @@ struct ChainReport::Impl final : tracking::ChainListener {
 
   bool candidate(std::uint64_t id) const { return opt.figures && (!opt.chain || *opt.chain == id); }
 
-  void on_start(const sim::RunInfo& i) override {
-    info = i;
-    const double v0 = info.scene.intruder.speed;
-    t_c = v0 > 0 ? info.scene.mean_grain_diameter() / v0 : kNaN;
-  }
+  void on_start(const sim::RunInfo& i) override { info = i; }
 
   void on(const tracking::ChainFormed& e) override {
     chains[e.chain.id] = e.chain;
@@ -299,6 +295,8 @@ void ChainReport::on(const sim::FrameReady& e) { impl_->tracker.on(e); }
 void ChainReport::on(const sim::DragSampled& e) { impl_->tracker.on(e); }
 void ChainReport::on_finish() {
   impl_->tracker.on_finish();
+  const double v0 = impl_->tracker.intruder_speed();
+  impl_->t_c = v0 > 0 ? impl_->tracker.mean_grain_diameter() / v0 : kNaN;
   // A failure to write the report must not stop other sinks (e.g. the run writer in-situ):
   // it is kept in totals().error, which the command reports once, as a run-time failure.
   try {

@@ -109,10 +109,17 @@ void run_info(const InfoOptions& o) {
     const auto i = static_cast<std::size_t>(intruder);
     std::string text = fmt::format("body {}, d = {:.4g} mm, m = {:.4g} g", intruder, 2e3 * info.bodies.radius[i],
                                    1e3 * info.bodies.mass[i]);
-    if (has_scene)
-      text += fmt::format(", ({:.4g}, {:.4g}) -> ({:.4g}, {:.4g}) m at {:.4g} mm/s", scene.intruder.start.x(),
-                          scene.intruder.start.y(), scene.intruder.end.x(), scene.intruder.end.y(),
-                          1e3 * scene.intruder.speed);
+    if (has_scene) {
+      const sim::Scene::Intruder& in = scene.intruder;
+      text += fmt::format(", ({:.4g}, {:.4g}) -> ({:.4g}, {:.4g}) m", in.start.x(), in.start.y(), in.end.x(), in.end.y());
+      if (in.drive == sim::IntruderDrive::kSpeed)
+        text += fmt::format(" at {:.4g} mm/s", 1e3 * in.speed);
+      else if (in.drive == sim::IntruderDrive::kSpring)
+        text += fmt::format(", pulled by a spring of {:.4g} N/m whose far end moves at {:.4g} mm/s", in.spring_stiffness,
+                            1e3 * in.speed);
+      else
+        text += fmt::format(", pushed by a constant {:.4g} N", in.force);
+    }
     row("intruder", text);
     row("", fmt::format("its floor friction {:.4g} N is not part of F_D (add it if needed)", info.intruder_floor_friction));
   } else {

@@ -20,7 +20,6 @@ void DragReport::on_start(const sim::RunInfo& info) {
   info_ = info;
   roi_ = graph::Regions(graph::cell_box(info), {3, 3, options_.roi_fraction}).roi();
   intruder_ = info.bodies.intruder_index();
-  if (intruder_ >= 0) path_ = sim::IntruderPath::from(info.scene.intruder);
   folder_ = make_report_folder(out_dir_, "drag");
   csv_.open(folder_ / "drag.csv", {"time", "fx", "fy", "magnitude", "force_max"});
   samples_.clear();
@@ -38,12 +37,12 @@ void DragReport::on(const sim::FrameReady& e) {
     intruder_x_.push_back(e.frame.position[2 * static_cast<std::size_t>(intruder_)]);
     return;
   }
-  // Stored without positions (output.frames = false): the intruder is where its path puts
-  // it, rounded as a stored position would be.
+  // Stored without positions (output.frames = false): the frame's intruder state (stored, or
+  // in an older file where its path puts it), rounded as a stored position would be.
   if (info_.scene_toml.empty())
     throw sim::InputError("drag: the run file holds neither positions nor its scene, so the intruder's path is "
                           "unknown; give the averaging window with --window T0:T1");
-  intruder_x_.push_back(static_cast<float>(path_.at(e.frame.time).x));
+  intruder_x_.push_back(static_cast<float>(e.frame.intruder_position[0]));
 }
 
 void DragReport::on(const sim::DragSampled& e) {

@@ -17,7 +17,6 @@
 #include "graph/regions.hpp"
 #include "graph/time_window.hpp"
 #include "sim/event_sink.hpp"
-#include "sim/intruder_path.hpp"
 
 namespace chainscope::apps {
 
@@ -44,7 +43,6 @@ class DragReport final : public sim::EventSink {
   sim::RunInfo info_;
   graph::Box roi_;
   std::int64_t intruder_ = -1;
-  sim::IntruderPath path_;
   CsvWriter csv_;
   std::vector<sim::DragSample> samples_;
   std::vector<double> frame_times_, intruder_x_;

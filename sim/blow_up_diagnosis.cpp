@@ -103,18 +103,29 @@ BlowUpDiagnosis instability(const Probe& p, double dt, double rayleigh_time) {
   return d;
 }
 
-// `driven`: the intruder was moving at the blow-up.
-BlowUpDiagnosis overload(const Probe& p, double dt, bool driven, const Scene& scene) {
+// What would slow the intruder under its drive.
+std::string slower_intruder(const Scene& scene) {
+  const Scene::Intruder& in = scene.intruder;
+  if (in.drive == IntruderDrive::kForce) return fmt::format("a smaller push (intruder.force, now {} N)", in.force);
+  if (in.drive == IntruderDrive::kSpring)
+    return fmt::format("a slower or softer spring (intruder.speed, now {} m/s; intruder.spring_stiffness, now {} N/m)",
+                       in.speed, in.spring_stiffness);
+  return fmt::format("a slower intruder (intruder.speed, now {} m/s)", in.speed);
+}
+
+// `speed`: the intruder's speed at the blow-up (m/s; 0: at rest).
+BlowUpDiagnosis overload(const Probe& p, double dt, double speed, const Scene& scene) {
+  const bool driven = speed > 0.0;
   BlowUpDiagnosis d;
   const int n = std::min(kRateSteps, p.steps());
   const double rate = n > 0 ? (p.overlap[static_cast<std::size_t>(n)] - p.overlap.front()) / (n * dt) : 0.0;
   d.evidence = fmt::format(
       "the overlap was growing at {:.3g} m/s{}, and over {} more steps nothing oscillated at the step's scale and the "
       "kinetic energy stayed bounded (at most {:.3g} times its value)",
-      rate, driven ? fmt::format(" (the intruder moves at {:.3g} m/s)", scene.intruder.speed) : std::string(),
+      rate, driven ? fmt::format(" (the intruder moves at {:.3g} m/s)", speed) : std::string(),
       p.steps(), p.energy_growth());
   std::vector<std::string> helps;
-  if (driven) helps.push_back(fmt::format("a slower intruder (intruder.speed, now {} m/s)", scene.intruder.speed));
+  if (driven) helps.push_back(slower_intruder(scene));
   else helps.push_back(scene.grains.file.empty() ? "slower grains" : "slower grains (the speeds in grains.file)");
   if (scene.grains.file.empty())
     helps.push_back(fmt::format("a lower packing (grains.packing_fraction, now {})", scene.grains.packing_fraction));
@@ -136,11 +147,11 @@ BlowUpDiagnosis overload(const Probe& p, double dt, bool driven, const Scene& sc
 BlowUpDiagnosis diagnose_blow_up(World& w, const Scene& scene, double rayleigh_time) {
   const BlowUp first = w.blow_up();
   const IntruderState& in = w.intruder();
-  const bool driven = in.present && (in.vx != 0.0 || in.vy != 0.0);
+  const double speed = in.present ? std::hypot(in.vx, in.vy) : 0.0;
   const Probe p = probe(w, first);
   const bool unstable = !p.finite || p.energy_growth() > kUnstableEnergyGrowth ||
                         (p.steps() >= 8 && p.reversals() > kUnstableReversalFraction * p.steps());
-  return unstable ? instability(p, w.dt(), rayleigh_time) : overload(p, w.dt(), driven, scene);
+  return unstable ? instability(p, w.dt(), rayleigh_time) : overload(p, w.dt(), speed, scene);
 }
 
 }  // namespace chainscope::sim

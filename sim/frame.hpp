@@ -2,6 +2,7 @@
 // contacts, drag samples, contact events. Frame data is float32 exactly as stored, so an
 // analysis sees the same numbers in-situ and when it replays a run file.
 #pragma once
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -50,6 +51,11 @@ struct Frame {
   std::vector<float> angle;             // [B], rad
   std::vector<float> angular_velocity;  // [B], rad/s
   std::vector<ContactRecord> contacts;
+  // The intruder's state, stored whatever output.frames says (docs/run_file.md, section
+  // 1.4): centre (m), velocity (m/s), and the force of its drive along the path (N). Zero
+  // without an intruder.
+  std::array<double, 2> intruder_position{}, intruder_velocity{};
+  double intruder_drive_force = 0.0;
   std::size_t body_count() const { return angle.size(); }
 };
 

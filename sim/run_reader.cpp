@@ -16,6 +16,7 @@
 
 #include "sim/errors.hpp"
 #include "sim/hdf5_handle.hpp"
+#include "sim/intruder_path.hpp"
 #include "sim/scene_loader.hpp"
 
 namespace chainscope::sim {
@@ -62,6 +63,8 @@ struct RunReader::Impl {
   bool has_event_step = false;
 
   h5::Handle position, velocity, angle, omega;
+  // The intruder's state per frame; absent in files written before it was stored.
+  h5::Handle intruder_position, intruder_velocity, intruder_drive_force;
   h5::Handle c_body_a, c_body_b, c_normal_force, c_tangential_force, c_normal, c_point;
 
   [[noreturn]] void fail(const std::string& what) const {
@@ -357,6 +360,35 @@ struct RunReader::Impl {
     }
   }
 
+  // The intruder's state of frame `fr` (index, time and bodies read): stored, or in a file
+  // written before it was, its path at the frame's time.
+  void read_intruder(Frame& fr) const {
+    const std::int64_t b = info.bodies.intruder_index();
+    if (b < 0) return;
+    if (intruder_position.valid()) {
+      read_rows(intruder_position, "/frames/intruder_position", H5T_NATIVE_DOUBLE, fr.index, 1, 2,
+                fr.intruder_position.data());
+      read_rows(intruder_velocity, "/frames/intruder_velocity", H5T_NATIVE_DOUBLE, fr.index, 1, 2,
+                fr.intruder_velocity.data());
+      read_rows(intruder_drive_force, "/frames/intruder_drive_force", H5T_NATIVE_DOUBLE, fr.index, 1, 1,
+                &fr.intruder_drive_force);
+      return;
+    }
+    // Older files: all ran the "speed" drive, so the stored scene's path gives the state in
+    // full precision; without a scene, the intruder's body in the frame.
+    if (info.scene_toml.empty()) {
+      if (fr.position.empty()) return;
+      const auto i = static_cast<std::size_t>(b);
+      fr.intruder_position = {fr.position[2 * i], fr.position[2 * i + 1]};
+      fr.intruder_velocity = {fr.velocity[2 * i], fr.velocity[2 * i + 1]};
+      return;
+    }
+    const IntruderPath along = IntruderPath::from(info.scene.intruder);
+    const IntruderPath::State p = along.at(fr.time);
+    fr.intruder_position = {p.x, p.y};
+    if (p.moving) fr.intruder_velocity = {along.speed * along.dir_x, along.speed * along.dir_y};
+  }
+
   // Counts the frames whose data is all present. In a complete file every size must agree.
   void read_index() {
     position = open_dataset("/frames/position");
@@ -367,6 +399,14 @@ struct RunReader::Impl {
     expect_shape("/frames/velocity", velocity, {bodies, 2});
     expect_shape("/frames/angle", angle, {bodies});
     expect_shape("/frames/angular_velocity", omega, {bodies});
+    if (exists("/frames/intruder_position")) {
+      intruder_position = open_dataset("/frames/intruder_position");
+      intruder_velocity = open_dataset("/frames/intruder_velocity");
+      intruder_drive_force = open_dataset("/frames/intruder_drive_force");
+      expect_shape("/frames/intruder_position", intruder_position, {2});
+      expect_shape("/frames/intruder_velocity", intruder_velocity, {2});
+      expect_shape("/frames/intruder_drive_force", intruder_drive_force, {});
+    }
 
     h5::Handle dapl = h5::plist(H5Pcreate(H5P_DATASET_ACCESS));
     H5Pset_chunk_cache(dapl, 1021, kContactCacheBytes, 1.0);
@@ -389,6 +429,11 @@ struct RunReader::Impl {
     if (n_offset == 0) fail("dataset /frames/contact_offset is empty; it must start with 0");
     std::vector<std::pair<std::string, hsize_t>> counts{
         {"/frames/time", n_time}, {"/frames/step", n_step}, {"/frames/contact_offset (minus 1)", n_offset - 1}};
+    if (intruder_position.valid()) {
+      counts.emplace_back("/frames/intruder_position", dims(intruder_position)[0]);
+      counts.emplace_back("/frames/intruder_velocity", dims(intruder_velocity)[0]);
+      counts.emplace_back("/frames/intruder_drive_force", dims(intruder_drive_force)[0]);
+    }
     if (frames_stored && bodies > 0) {
       counts.emplace_back("/frames/position", dims(position)[0]);
       counts.emplace_back("/frames/velocity", dims(velocity)[0]);
@@ -572,6 +617,7 @@ Frame RunReader::read_frame(std::size_t f) const {
     m.read_rows(m.angle, "/frames/angle", H5T_NATIVE_FLOAT, f, 1, nb, fr.angle.data());
     m.read_rows(m.omega, "/frames/angular_velocity", H5T_NATIVE_FLOAT, f, 1, nb, fr.angular_velocity.data());
   }
+  m.read_intruder(fr);
   const hsize_t first = static_cast<hsize_t>(m.offsets[f]);
   const hsize_t n = static_cast<hsize_t>(m.offsets[f + 1]) - first;
   if (n > 0) {

@@ -63,7 +63,8 @@ std::string utc_now_iso8601() {
 
 // The extendible datasets, in the order they are created.
 enum Series : std::size_t {
-  kFrameTime, kFrameStep, kPosition, kVelocity, kAngle, kOmega, kOffset,
+  kFrameTime, kFrameStep, kPosition, kVelocity, kAngle, kOmega, kIntruderPosition, kIntruderVelocity,
+  kIntruderDriveForce, kOffset,
   kContactA, kContactB, kNormalForce, kTangentialForce, kNormal, kPoint, kLine, kNetwork,
   kDragTime, kDragForce, kDragForceMax,
   kEventTime, kEventStep, kEventKind, kEventA, kEventB,
@@ -101,6 +102,13 @@ constexpr std::array<SeriesSpec, kSeriesCount> kSpecs{{
     {"frames", "angle", f32, 0, 1, Filter::kAlways, "rad", "body rotation angles [frame, body], counter-clockwise"},
     {"frames", "angular_velocity", f32, 0, 1, Filter::kAlways, "rad/s",
      "body angular velocities [frame, body], counter-clockwise"},
+    {"frames", "intruder_position", f64, 2, kIndexChunk, Filter::kNone, "m",
+     "the intruder's centre [frame, (x, y)], whatever output_frames says (0 without an intruder)"},
+    {"frames", "intruder_velocity", f64, 2, kIndexChunk, Filter::kNone, "m/s",
+     "the intruder's velocity [frame, (vx, vy)]"},
+    {"frames", "intruder_drive_force", f64, 1, kIndexChunk, Filter::kNone, "N",
+     "force of the intruder's drive along its path (intruder.drive): the spring's, the constant force, or under "
+     "\"speed\" what holds it to V0 against the grains and its floor friction"},
     {"frames", "contact_offset", i64, 1, kIndexChunk, Filter::kNone, "1",
      "contacts of frame f are rows offset[f] .. offset[f+1]-1 of /contacts"},
     {"contacts", "body_a", u32, 1, kRowChunk, Filter::kFinalOnly, "1", "a body index"},
@@ -547,6 +555,9 @@ struct RunWriter::Impl {
                                          part.string(), frames, m, u8.size()));
       f.append(kNetwork, m, H5T_NATIVE_UINT8, u8.data());
     }
+    f.append(kIntruderPosition, 1, H5T_NATIVE_DOUBLE, fr.intruder_position.data());
+    f.append(kIntruderVelocity, 1, H5T_NATIVE_DOUBLE, fr.intruder_velocity.data());
+    f.append(kIntruderDriveForce, 1, H5T_NATIVE_DOUBLE, &fr.intruder_drive_force);
     // The index datasets last: a reader counts a frame once time, step and offset all have it.
     const std::int64_t end = static_cast<std::int64_t>(contacts + m);
     f.append(kOffset, 1, H5T_NATIVE_INT64, &end);

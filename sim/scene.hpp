@@ -25,6 +25,13 @@ enum class BasalRule { kCoulomb, kStop, kCreep };
 inline constexpr std::array<std::string_view, 3> kBasalRuleNames{"coulomb", "stop", "creep"};  // in enum order
 inline std::string_view basal_rule_name(BasalRule r) { return kBasalRuleNames[static_cast<std::size_t>(r)]; }
 
+// How the intruder is driven along its path (docs/physics.md, section 1): "speed" moves it at
+// V0 whatever resists (kinematic); "spring" pulls it by a spring whose far end moves at V0;
+// "force" pushes it with a constant force. Driven by a spring or a force it is a body of its
+// own, guided along the line from start to end, against the grains and its floor friction.
+enum class IntruderDrive { kSpeed, kSpring, kForce };
+inline constexpr std::array<std::string_view, 3> kIntruderDriveNames{"speed", "spring", "force"};  // in enum order
+
 // Restitution and friction of one kind of pair (grain-grain, grain-intruder, grain-wall).
 struct PairContact {
   double restitution{};
@@ -61,6 +68,9 @@ struct Scene {
     Eigen::Vector2d start{0.0, 0.0};
     Eigen::Vector2d end{0.0, 0.0};
     double speed{};
+    IntruderDrive drive{};
+    double spring_stiffness{};  // N/m
+    double force{};             // N, along start -> end
   } intruder;
 
   struct Walls {

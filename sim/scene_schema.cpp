@@ -123,8 +123,21 @@ const std::vector<SceneKey>& scene_keys() {
        .check = kMovesInsideCell},
       {.kind = Number{KEY(intruder.speed), 0.0027, kPositive},
        .unit = "m/s",
-       .help = "V0, constant speed from start to end",
+       .help = "V0: the intruder's speed from start to end, or that of the spring's far end",
        .comment = "V0, m/s"},
+      {.kind = Choice<IntruderDrive>{KEY(intruder.drive), IntruderDrive::kSpeed, kIntruderDriveNames},
+       .help = "\"speed\": moved at V0 whatever resists; \"spring\": pulled by a spring whose far end moves at V0; "
+               "\"force\": pushed by a constant force",
+       .more = "`docs/physics.md`, section 1",
+       .comment = "\"speed\" (V0), \"spring\" (far end at V0) or \"force\" (constant)"},
+      {.kind = Number{KEY(intruder.spring_stiffness), 50.0, kPositive},
+       .unit = "N/m",
+       .help = "`intruder.drive` \"spring\": its stiffness k",
+       .comment = "N/m, drive \"spring\""},
+      {.kind = Number{KEY(intruder.force), 0.3, kPositive},
+       .unit = "N",
+       .help = "`intruder.drive` \"force\": the force along start -> end",
+       .comment = "N, drive \"force\""},
 
       {.kind = MaterialName{KEY(walls.material), "glass"}, .help = "material of the four side walls"},
 

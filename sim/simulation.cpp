@@ -70,6 +70,9 @@ Simulation::Simulation(const Scene& scene, std::string scene_toml, int threads, 
   threads_ = threads > 0 ? threads : omp_get_max_threads();  // OMP_NUM_THREADS if set, else every processor
   if (!scene_.run.duration && !scene_.intruder.enabled)
     throw InputError("run.duration = \"travel\" needs an intruder (intruder.enabled = true); give run.duration in seconds");
+  if (!scene_.run.duration && scene_.intruder.drive == IntruderDrive::kForce)
+    throw InputError("run.duration = \"travel\" needs intruder.drive = \"speed\" or \"spring\": under a constant force "
+                     "the time the intruder takes is not known before the run; give run.duration in seconds");
   if (scene_.intruder.enabled) {
     const double r = 0.5 * scene_.intruder.diameter;
     const auto inside = [&](const Eigen::Vector2d& p) {

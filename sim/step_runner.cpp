@@ -135,7 +135,7 @@ void block_on_thread(WorldState& s, const TeamSync& sync, int tid, int team, std
       if (!all) turn_spinners(s);
       s.awake_grain_steps += n_kick;
       ++s.step;
-      s.update_intruder();
+      s.kick_drift_intruder();
       shared.rebuild = neighbour_rebuild_due(s);
     }
     if (fused) s.grain_split.record(tid, omp_get_wtime() - start);
@@ -146,7 +146,7 @@ void block_on_thread(WorldState& s, const TeamSync& sync, int tid, int team, std
       if (tid == 0) {
         s.awake_grain_steps -= n_all;
         --s.step;
-        s.update_intruder();
+        s.undo_kick_drift_intruder();
       }
       break;
     }
@@ -197,6 +197,7 @@ void block_on_thread(WorldState& s, const TeamSync& sync, int tid, int team, std
       const std::size_t first_event = s.events.size();
       const std::size_t boundary_first = gather_pair_output(s, team);
       sum_drag(s);
+      s.finish_intruder(h);
       if (!all) {
         if (s.sets.unsorted()) sort_events(s, first_event, boundary_first);
         s.wakes += s.sets.wake_from_events(s.grains, s.events, first_event, s.neighbours.pairs(), s.neighbours.boundary());
@@ -306,6 +307,7 @@ void evaluate_first_forces(WorldState& s, bool record) {
   boundary_contacts_range(s, 0, boundary_count(s), record, slot);
   s.update_history = true;
   sum_drag(s);
+  s.finish_intruder(0.0);
   const std::size_t boundary_first = gather_pair_output(s, 1);
   if (!all) {
     if (s.sets.unsorted()) sort_events(s, first_event, boundary_first);

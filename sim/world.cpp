@@ -70,6 +70,14 @@ World::World(const Scene& scene, const std::vector<GrainInit>& grains, double dt
     s_.intruder.radius = 0.5 * scene.intruder.diameter;
     s_.intruder_mass = im.density * kPi * s_.intruder.radius * s_.intruder.radius * scene.intruder.thickness;
     s_.intruder_path = IntruderPath::from(scene.intruder);
+    s_.drive = scene.intruder.drive;
+    s_.spring_stiffness = scene.intruder.spring_stiffness;
+    s_.drive_constant_force = scene.intruder.force;
+    // mu_iw for sliding and for holding alike, by the "coulomb" rule.
+    const double mu_g = scale * scene.basal.intruder_dynamic * scene.basal.gravity;
+    s_.intruder_floor.dynamic_force = s_.intruder_floor.static_force = mu_g;
+    s_.intruder_floor.threshold_speed = scene.basal.threshold_speed;
+    s_.intruder_floor.rule = BasalRule::kCoulomb;
   }
   s_.update_intruder();
 }
@@ -116,6 +124,9 @@ Frame World::make_frame(std::size_t index) const {
     f.angular_velocity[k] = static_cast<float>(g.omega[k]);
   }
   if (s_.intruder.present) {
+    f.intruder_position = {s_.intruder.x, s_.intruder.y};
+    f.intruder_velocity = {s_.intruder.vx, s_.intruder.vy};
+    f.intruder_drive_force = s_.drive_force;
     f.position[2 * n] = static_cast<float>(s_.intruder.x);
     f.position[2 * n + 1] = static_cast<float>(s_.intruder.y);
     f.velocity[2 * n] = static_cast<float>(s_.intruder.vx);

@@ -30,6 +30,8 @@ class World {
     s_.intruder_moving = moving;
     s_.sets.mark_dirty();
     s_.update_intruder();
+    // A driven intruder's acceleration from the forces of the last evaluation.
+    s_.finish_intruder(0.0);
   }
   // Restart the clock: time 0, step 0 (the end of relaxation).
   void reset_clock() {

@@ -97,6 +97,20 @@ struct WorldState {
   double intruder_mass = 0.0;
   IntruderPath intruder_path;
   bool intruder_moving = false;
+  // A spring- or force-driven intruder (docs/physics.md, section 1): its motion along the
+  // path (position from start, velocity and acceleration, velocity Verlet as the grains'),
+  // guided along the line; its floor friction (mu_iw, static and dynamic alike) by the
+  // "coulomb" rule. `at_end`: it reached `end`, where it stays.
+  IntruderDrive drive = IntruderDrive::kSpeed;
+  double spring_stiffness = 0.0, drive_constant_force = 0.0;  // N/m, N
+  BasalLaw intruder_floor;
+  double along = 0.0, along_v = 0.0, along_a = 0.0;  // m, m/s, m/s^2
+  bool at_end = false;
+  double along_before = 0.0, along_v_before = 0.0;  // before the last kick (a blow-up takes a step back)
+  // The force the drive exerted along the path at the last evaluation, N: the spring's, the
+  // constant force, or under "speed" what holds the intruder to V0 against the grains and
+  // its floor friction.
+  double drive_force = 0.0;
   PairLaw grain_grain, grain_wall, grain_intruder;
   BasalLaw basal;
   double max_overlap = 0.2;
@@ -144,6 +158,13 @@ struct WorldState {
     v("intruder_y", intruder.y);
     v("intruder_vx", intruder.vx);
     v("intruder_vy", intruder.vy);
+    v("along", along);
+    v("along_v", along_v);
+    v("along_a", along_a);
+    v("at_end", at_end);
+    v("along_before", along_before);
+    v("along_v_before", along_v_before);
+    v("drive_force", drive_force);
     v("contacts", contacts);
     v("awake_grain_steps", awake_grain_steps);
     v("wakes", wakes);
@@ -170,15 +191,78 @@ struct WorldState {
       lanes.resize(static_cast<std::size_t>(threads));
     }
   }
-  // Moves the intruder to where it is at time(): at its start until it moves, then along its path.
+  bool driven() const { return drive != IntruderDrive::kSpeed; }
+  // Puts the intruder where it is at time(): at its start until it moves, then along its
+  // path at V0 ("speed"), or where its own motion took it (a driven intruder).
   void update_intruder() {
     if (!intruder.present) return;
+    if (driven()) {
+      intruder.x = intruder_path.start_x + along * intruder_path.dir_x;
+      intruder.y = intruder_path.start_y + along * intruder_path.dir_y;
+      intruder.vx = along_v * intruder_path.dir_x;
+      intruder.vy = along_v * intruder_path.dir_y;
+      return;
+    }
     const IntruderPath::State p = intruder_path.at(intruder_moving ? time() : 0.0);
     const bool moving = intruder_moving && p.moving;
     intruder.vx = moving ? intruder_path.speed * intruder_path.dir_x : 0.0;
     intruder.vy = moving ? intruder_path.speed * intruder_path.dir_y : 0.0;
     intruder.x = p.x;
     intruder.y = p.y;
+  }
+  // The first half of a step for the intruder, after the clock has moved on: a driven one
+  // is kicked by half a step and drifts; then update_intruder().
+  void kick_drift_intruder() {
+    if (driven() && intruder.present && intruder_moving && !at_end) {
+      along_before = along;
+      along_v_before = along_v;
+      along_v += 0.5 * dt * along_a;
+      along += dt * along_v;
+      if (along >= intruder_path.travel) {  // the end of its guide
+        along = intruder_path.travel;
+        along_v = along_a = 0.0;
+        at_end = true;
+      }
+    }
+    update_intruder();
+  }
+  // Takes back the last kick_drift_intruder() (with the step it belonged to).
+  void undo_kick_drift_intruder() {
+    if (driven() && intruder.present && intruder_moving) {
+      along = along_before;
+      along_v = along_v_before;
+      at_end = along < intruder_path.travel ? false : at_end;
+    }
+    update_intruder();
+  }
+  // The end of a step for the intruder, once the drag of the step is known: the drive's
+  // force, and for a driven intruder the floor friction, its acceleration and the second
+  // half kick (`h` = dt/2; 0 in the first evaluation).
+  void finish_intruder(double h) {
+    if (!intruder.present) return;
+    const double ex = intruder_path.dir_x, ey = intruder_path.dir_y;
+    const double from_grains = drag_x * ex + drag_y * ey;  // the grains' force along the path
+    if (!driven()) {
+      const bool moving = intruder.vx != 0.0 || intruder.vy != 0.0;
+      drive_force = -from_grains + (moving ? intruder_floor.dynamic_force * intruder_mass : 0.0);
+      return;
+    }
+    drive_force = drive == IntruderDrive::kSpring
+                      ? spring_stiffness * ((intruder_moving ? intruder_path.speed * time() : 0.0) - along)
+                      : drive_constant_force;
+    if (!intruder_moving || at_end) {
+      along_v = along_a = 0.0;
+      update_intruder();
+      return;
+    }
+    const BasalOutcome o = apply_basal(intruder_floor, intruder_mass, along_v, 0.0, from_grains + drive_force, 0.0);
+    if (o.held) {
+      along_v = along_a = 0.0;
+    } else {
+      along_a = o.fx / intruder_mass;
+      along_v += h * along_a;
+    }
+    update_intruder();
   }
 };
 

@@ -19,9 +19,10 @@ double drag_magnitude(const sim::DragSample& s) { return std::hypot(s.force[0], 
 BreakDragCollector::BreakDragCollector(BreakDragOptions options) : options_(options) { options_.validate(); }
 
 void BreakDragCollector::on_start(const sim::RunInfo& info) {
-  const double v0 = info.scene.intruder.speed;
-  const double t_c = v0 > 0.0 ? info.scene.mean_grain_diameter() / v0 : 0.0;
-  window_ = options_.window > 0.0 ? options_.window : 0.2 * t_c;
+  motion_.reset(info);
+  d_g_ = info.scene.mean_grain_diameter();
+  window_ = options_.window;
+  fixed_ = false;
   recent_.clear();
   breaks_.clear();
   first_open_ = 0;
@@ -39,12 +40,21 @@ void BreakDragCollector::on(const sim::DragSampled& e) {
 }
 
 void BreakDragCollector::on(const FrameTracked& e) {
+  // By default 0.2 t_c, t_c = d_g / V0 with V0 the intruder's mean speed over the frames
+  // so far, until the first break fixes it for every break (for the speed drive, V0 from
+  // the first frame on).
+  motion_.see(e.frame);
+  if (!(options_.window > 0.0) && !fixed_) {
+    const double v0 = motion_.mean_speed();
+    window_ = v0 > 0.0 ? 0.2 * (d_g_ / v0) : 0.0;
+  }
   // A break found later has last_time >= this frame's time: older samples are not needed.
   const double keep_from = e.frame.time - window_;
   while (!recent_.empty() && recent_.front().time < keep_from) recent_.pop_front();
 }
 
 void BreakDragCollector::on(const ChainBroken& e) {
+  fixed_ = true;
   BreakDrag b;
   b.chain = e.chain.id;
   b.broken_link = e.chain.broken_link().value_or(0);

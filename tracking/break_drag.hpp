@@ -9,6 +9,7 @@
 
 #include "sim/frame.hpp"
 #include "tracking/chain_events.hpp"
+#include "tracking/intruder_motion.hpp"
 
 namespace chainscope::tracking {
 
@@ -51,6 +52,9 @@ class BreakDragCollector final : public ChainListener {
  private:
   void finalize(BreakDrag& b) const;
   BreakDragOptions options_;
+  IntruderMotion motion_;
+  double d_g_ = 0.0;
+  bool fixed_ = false;  // the default window, fixed by the first break
   double window_ = 0.0;
   std::deque<sim::DragSample> recent_;  // samples a break detected later can still need
   std::vector<BreakDrag> breaks_;

@@ -24,9 +24,8 @@ void ChainTracker::on_start(const sim::RunInfo& info) {
   body_count_ = info.bodies.size();
   intruder_ = info.bodies.intruder_index();
   bodies_ = info.bodies;
-  motion_ = tracking::motion_direction(info.scene);
+  motion_.reset(info);
   d_g_ = info.scene.mean_grain_diameter();
-  v0_ = info.scene.intruder.speed;
   alive_.clear();
   next_id_ = 1;
   stats_ = {};
@@ -39,6 +38,7 @@ bool ChainTracker::selects(std::size_t index, double time) const {
 
 void ChainTracker::on(const sim::FrameReady& e) {
   ++stats_.frames_seen;
+  motion_.see(e.frame);
   if (selects(e.frame.index, e.frame.time)) track(e.frame);
 }
 
@@ -119,8 +119,9 @@ void ChainTracker::track(const sim::Frame& frame) {
       };
       const std::uint32_t first = p.size() > 1 ? p.bodies.front() : static_cast<std::uint32_t>(intruder_);
       const Eigen::Vector2d d = at(p.bodies.back()) - at(first);
-      const double cross = motion_.x() * d.y() - motion_.y() * d.x();
-      a.record.angle_deg = std::atan2(cross, motion_.dot(d)) * 180.0 / std::numbers::pi;
+      const Eigen::Vector2d& m = motion_.direction();
+      const double cross = m.x() * d.y() - m.y() * d.x();
+      a.record.angle_deg = std::atan2(cross, m.dot(d)) * 180.0 / std::numbers::pi;
       const double axial = std::min(std::abs(a.record.angle_deg), 180.0 - std::abs(a.record.angle_deg));
       a.record.orientation = axial <= 45.0 ? ChainOrientation::kParallel : ChainOrientation::kTransverse;
       a.history.grains = p.size();

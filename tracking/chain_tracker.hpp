@@ -25,6 +25,7 @@
 #include "graph/network.hpp"
 #include "sim/event_sink.hpp"
 #include "tracking/chain_events.hpp"
+#include "tracking/intruder_motion.hpp"
 
 namespace chainscope::tracking {
 
@@ -64,9 +65,9 @@ class ChainTracker final : public sim::EventSink {
   // the stride. Idempotent, so a reader may skip frames by the same rule beforehand.
   bool selects(std::size_t index, double time) const;
   const Stats& stats() const { return stats_; }
-  const Eigen::Vector2d& motion_direction() const { return motion_; }
+  const Eigen::Vector2d& motion_direction() const { return motion_.direction(); }
   double mean_grain_diameter() const { return d_g_; }  // m
-  double intruder_speed() const { return v0_; }        // m/s
+  double intruder_speed() const { return motion_.mean_speed(); }  // m/s, over the frames so far
 
  private:
   struct Alive {
@@ -87,8 +88,8 @@ class ChainTracker final : public sim::EventSink {
   std::vector<ChainListener*> listeners_;
   std::size_t body_count_ = 0;
   std::int64_t intruder_ = -1;
-  Eigen::Vector2d motion_{1.0, 0.0};  // unit direction of the intruder's motion
-  double d_g_ = 0.0, v0_ = 0.0;
+  IntruderMotion motion_;  // the intruder's direction and speed, from the frames
+  double d_g_ = 0.0;
   std::uint64_t next_id_ = 1;
   Stats stats_;
 };

@@ -134,14 +134,16 @@ CreepCollector::CreepCollector(CreepOptions options)
     : options_((options.validate(), std::move(options))), ensemble_(options_.fractions) {}
 
 void CreepCollector::on_start(const sim::RunInfo& info) {
-  motion_ = motion_direction(info.scene);
+  motion_.reset(info);
   d_g_ = info.scene.mean_grain_diameter();
   points_.clear();
   ensemble_ = CreepEnsemble(options_.fractions);
 }
 
+void CreepCollector::on(const FrameTracked& e) { motion_.see(e.frame); }
+
 void CreepCollector::on(const ChainBroken& e) {
-  auto pts = chain_creep(e.chain, e.history, motion_, d_g_, options_.fractions);
+  auto pts = chain_creep(e.chain, e.history, motion_.direction(), d_g_, options_.fractions);
   ensemble_.add(e.chain.orientation, pts);
   points_.insert(points_.end(), pts.begin(), pts.end());
 }

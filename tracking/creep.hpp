@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 
 #include "tracking/chain_events.hpp"
+#include "tracking/intruder_motion.hpp"
 
 namespace chainscope::tracking {
 
@@ -83,6 +84,7 @@ class CreepCollector final : public ChainListener {
  public:
   explicit CreepCollector(CreepOptions options = {});
   void on_start(const sim::RunInfo& info) override;
+  void on(const FrameTracked& e) override;
   void on(const ChainBroken& e) override;
 
   const CreepOptions& options() const { return options_; }
@@ -91,7 +93,7 @@ class CreepCollector final : public ChainListener {
 
  private:
   CreepOptions options_;
-  Eigen::Vector2d motion_{1.0, 0.0};
+  IntruderMotion motion_;  // creep is measured along the intruder's direction of motion
   double d_g_ = 1.0;
   std::vector<CreepPoint> points_;
   CreepEnsemble ensemble_;

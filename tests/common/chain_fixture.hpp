@@ -59,6 +59,11 @@ class FrameBuilder {
     frame_.contacts.push_back(c);
     return *this;
   }
+  // The intruder's velocity as the frame stores it (m/s).
+  FrameBuilder& intruder_velocity(double vx, double vy) {
+    frame_.intruder_velocity = {vx, vy};
+    return *this;
+  }
   FrameBuilder& clear_contacts() {
     frame_.contacts.clear();
     return *this;

@@ -134,10 +134,24 @@ TEST(BreakDrag, DragAroundABreakByHand) {
 }
 
 // Default window 0.2 t_c, t_c = d_g / V0 = 4.5 mm / 2.7 mm/s = 1.6667 s: 0.3333 s.
+// V0 is the intruder's mean speed over the frames so far, as they store it, not the scene's
+// (any drive), until the first break fixes the window.
 TEST(BreakDrag, DefaultWindowIsAFifthOfTc) {
+  const auto info = test::make_run_info(1);
+  tracking::ChainTracker tracker;
   tracking::BreakDragCollector drag;
-  drag.on_start(test::make_run_info(1));
+  tracker.subscribe(drag);
+  tracker.on_start(info);
+  EXPECT_EQ(drag.window(), 0.0) << "no V0 before a frame shows the intruder moving";
+  test::FrameBuilder fb(info);
+  tracker.on(sim::FrameReady{fb.frame(0, 0.0)});
+  EXPECT_EQ(drag.window(), 0.0) << "an intruder at rest gives no V0";
+  tracker.on(sim::FrameReady{fb.intruder_velocity(0.0027, 0.0).frame(1, 1.0)});
   EXPECT_NEAR(drag.window(), 0.2 * 0.0045 / 0.0027, 1e-12);
+  tracker.on(sim::FrameReady{fb.intruder_velocity(0.0, 0.0054).frame(2, 2.0)});
+  EXPECT_NEAR(drag.window(), 0.2 * 0.0045 / 0.00405, 1e-12) << "the mean of 2.7 and 5.4 mm/s";
+  EXPECT_NEAR(tracker.intruder_speed(), 0.00405, 1e-15);
+  EXPECT_NEAR(tracker.motion_direction().y(), 1.0, 1e-15) << "the direction of the last frame's velocity";
 }
 
 }  // namespace
