@@ -97,8 +97,8 @@ class RunState : public ::testing::Test {
   fs::path dir_;
 };
 
-TEST_F(RunState, RestoredWorldHoldsEveryMemberAndStepsOnToTheLastBit) {
-  const Scene scene = checkpoint_scene();
+// Checkpoints `scene` after 20 blocks of steps, restores it on two threads and steps both on.
+void expect_checkpoint_continues(const Scene& scene, const fs::path& dir) {
   const double dt = 3.2e-6;
   World a(scene, sparse_grains(120, 0.036), dt);
   a.set_intruder_moving(true);
@@ -117,9 +117,9 @@ TEST_F(RunState, RestoredWorldHoldsEveryMemberAndStepsOnToTheLastBit) {
   c.progress.next_step = a.step_index() + 1;
   c.progress.drag_sum = 0.125;
   c.rows = {{"frames/time", "drag/time"}, {3, 7}};
-  const fs::path file = dir_ / "run.h5.state";
+  const fs::path file = dir / "run.h5.state";
   sim::write_run_state(file, c, a);
-  EXPECT_FALSE(fs::exists(dir_ / "run.h5.state.tmp"));
+  EXPECT_FALSE(fs::exists(dir / "run.h5.state.tmp"));
 
   const sim::RunStateFile state(file);
   EXPECT_EQ(state.checkpoint().run_id, c.run_id);
@@ -153,6 +153,17 @@ TEST_F(RunState, RestoredWorldHoldsEveryMemberAndStepsOnToTheLastBit) {
   expect_same_state(a, b);
   EXPECT_GT(events, 0);
   EXPECT_GT(a.wake_count(), wakes_before) << "the test means something only with wake-ups after the checkpoint";
+}
+
+TEST_F(RunState, RestoredWorldHoldsEveryMemberAndStepsOnToTheLastBit) { expect_checkpoint_continues(checkpoint_scene(), dir_); }
+
+// A spring-driven intruder carries its own motion (position, velocity, acceleration along
+// its path) across the checkpoint.
+TEST_F(RunState, RestoredWorldWithASpringDrivenIntruderStepsOnToTheLastBit) {
+  Scene scene = checkpoint_scene();
+  scene.intruder.drive = sim::IntruderDrive::kSpring;
+  scene.intruder.spring_stiffness = 20.0;
+  expect_checkpoint_continues(scene, dir_);
 }
 
 TEST_F(RunState, AFileThatIsNotAStateFileIsRefusedByName) {
