@@ -53,6 +53,13 @@ class Resume : public CliTest {
     return child.wait();
   }
 
+  // Resumes cut.h5.part on `threads` threads and compares the result with full.h5.
+  void expect_resume_gives_the_whole_run(const std::string& threads) {
+    const auto resumed = run("simulate --resume " + path("cut.h5.part") + " --threads " + threads);
+    ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+    expect_same_datasets(dir_ / "full.h5", dir_ / "cut.h5");
+  }
+
   // A frame count between 5 and 100 of the 120, drawn afresh each run and printed.
   static std::size_t random_frame() {
     std::random_device rd;
@@ -98,9 +105,7 @@ TEST_F(Resume, StoppedBySigtermAndResumedGivesTheUninterruptedDatasets) {
   ASSERT_TRUE(WIFEXITED(stopped));
   ASSERT_EQ(WEXITSTATUS(stopped), 128 + SIGTERM);
   EXPECT_NE(chainscope::test::slurp(dir_ / "err.txt").find("--resume"), std::string::npos);
-  const auto resumed = run("simulate --resume " + path("cut.h5.part") + " --threads 1");
-  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
-  expect_same_datasets(dir_ / "full.h5", dir_ / "cut.h5");
+  expect_resume_gives_the_whole_run("1");
 }
 
 // A run stopped by a file size limit (as by a full disk: docs/run_file.md, section 3) goes on
@@ -116,9 +121,7 @@ TEST_F(Resume, StoppedByAFileSizeLimitAndResumedGivesTheUninterruptedDatasets) {
   ASSERT_TRUE(WIFEXITED(status));
   ASSERT_EQ(WEXITSTATUS(status), 2) << chainscope::test::slurp(dir_ / "err.txt");
   EXPECT_NE(chainscope::test::slurp(dir_ / "err.txt").find("File too large"), std::string::npos);
-  const auto resumed = run("simulate --resume " + path("cut.h5.part") + " --threads 1");
-  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
-  expect_same_datasets(dir_ / "full.h5", dir_ / "cut.h5");
+  expect_resume_gives_the_whole_run("1");
 }
 
 TEST_F(Resume, RefusesWhatCannotBeResumedNamingWhy) {

@@ -1,6 +1,8 @@
 // Small scenes for physics tests: the base case's materials in a cell with no intruder and
 // no floor friction unless a test turns them on.
 #pragma once
+#include <cmath>
+#include <random>
 #include <vector>
 
 #include "sim/grain_file.hpp"
@@ -22,6 +24,23 @@ inline sim::Scene isolated_scene(double cell = 0.1) {
 // Mass of a grain of radius r in the default scene, kg.
 inline double grain_mass(const sim::Scene& s, double r) {
   return s.material(s.grains.material).density * M_PI * r * r * s.grains.thickness;
+}
+
+// `n` grains of radius 2 and 2.5 mm (every third the larger) at random in the square
+// [-half, half]^2, apart by at least 0.1 mm, none within 12 mm of (-0.03, 0), where an
+// intruder starts: a sparse packing at rest for an intruder to be driven through.
+inline std::vector<sim::GrainInit> sparse_grains(std::size_t n, double half, unsigned seed = 7) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-half, half);
+  std::vector<sim::GrainInit> out;
+  while (out.size() < n) {
+    sim::GrainInit g{u(rng), u(rng), out.size() % 3 == 0 ? 0.0025 : 0.002, 0, 0, 0};
+    if (std::hypot(g.x + 0.03, g.y) < 0.012) continue;  // keep the intruder's start free
+    bool ok = true;
+    for (const auto& o : out) ok = ok && std::hypot(g.x - o.x, g.y - o.y) > g.r + o.r + 1e-4;
+    if (ok) out.push_back(g);
+  }
+  return out;
 }
 
 // Steps until `done(world)` or `max_steps`; returns the steps taken.

@@ -73,20 +73,6 @@ Scene checkpoint_scene() {
   return s;
 }
 
-std::vector<GrainInit> sparse_grains(std::size_t n, double half) {
-  std::mt19937_64 rng(11);
-  std::uniform_real_distribution<double> u(-half, half);
-  std::vector<GrainInit> out;
-  while (out.size() < n) {
-    GrainInit g{u(rng), u(rng), out.size() % 3 == 0 ? 0.0025 : 0.002, 0, 0, 0};
-    if (std::hypot(g.x + 0.03, g.y) < 0.012) continue;  // keep the intruder's start free
-    bool ok = true;
-    for (const auto& o : out) ok = ok && std::hypot(g.x - o.x, g.y - o.y) > g.r + o.r + 1e-4;
-    if (ok) out.push_back(g);
-  }
-  return out;
-}
-
 class RunState : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -100,7 +86,7 @@ class RunState : public ::testing::Test {
 // Checkpoints `scene` after 20 blocks of steps, restores it on two threads and steps both on.
 void expect_checkpoint_continues(const Scene& scene, const fs::path& dir) {
   const double dt = 3.2e-6;
-  World a(scene, sparse_grains(120, 0.036), dt);
+  World a(scene, testing::sparse_grains(120, 0.036, 11), dt);
   a.set_intruder_moving(true);
   a.initialize(true);
   for (int block = 0; block < 20; ++block) {
@@ -180,7 +166,7 @@ TEST_F(RunState, AFileThatIsNotAStateFileIsRefusedByName) {
 
   // A checkpoint whose grain arrays disagree cannot restore a world.
   const Scene scene = checkpoint_scene();
-  World a(scene, sparse_grains(20, 0.036), 3.2e-6);
+  World a(scene, testing::sparse_grains(20, 0.036, 11), 3.2e-6);
   a.initialize(true);
   a.grains().vx.pop_back();
   sim::RunCheckpoint c;

@@ -67,21 +67,6 @@ void expect_same_events(const World& a, const World& b) {
   }
 }
 
-// A sparse random packing at rest with an intruder driven through it at 0.1 m/s.
-std::vector<GrainInit> sparse_grains(std::size_t n, double half) {
-  std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> u(-half, half);
-  std::vector<GrainInit> out;
-  while (out.size() < n) {
-    GrainInit g{u(rng), u(rng), out.size() % 3 == 0 ? 0.0025 : 0.002, 0, 0, 0};
-    if (std::hypot(g.x + 0.03, g.y) < 0.012) continue;  // keep the intruder's start free
-    bool ok = true;
-    for (const auto& o : out) ok = ok && std::hypot(g.x - o.x, g.y - o.y) > g.r + o.r + 1e-4;
-    if (ok) out.push_back(g);
-  }
-  return out;
-}
-
 Scene intruder_scene(bool sleep, bool exact) {
   Scene s = sleep_scene(sleep, exact);
   s.intruder.enabled = true;
@@ -92,7 +77,7 @@ Scene intruder_scene(bool sleep, bool exact) {
 }
 
 TEST(Sleeping, ZeroThresholdsGiveTheSameRunToTheLastBit) {
-  const auto grains = sparse_grains(120, 0.036);
+  const auto grains = testing::sparse_grains(120, 0.036);
   World on(intruder_scene(true, true), grains, 3.2e-6), off(intruder_scene(false, true), grains, 3.2e-6);
   for (World* w : {&on, &off}) {
     w->set_intruder_moving(true);
@@ -176,7 +161,7 @@ TEST(Sleeping, ATorqueWakesASleeperBeforeAnyLoadCould) {
 }
 
 TEST(Sleeping, DefaultThresholdsPutAQuietPackingToSleepAndKeepItsForces) {
-  const auto grains = sparse_grains(150, 0.036);
+  const auto grains = testing::sparse_grains(150, 0.036);
   Scene s = sleep_scene(true, false);
   s.speed.sleep_delay = 0.005;
   World w(s, grains, 3.2e-6);
