@@ -37,8 +37,9 @@ void DragReport::on(const sim::FrameReady& e) {
     intruder_x_.push_back(e.frame.position[2 * static_cast<std::size_t>(intruder_)]);
     return;
   }
-  // Stored without positions (output.frames = false): the frame's intruder state (stored, or
-  // in an older file where its path puts it), rounded as a stored position would be.
+  // Stored without positions (output.frames = false): the frame's intruder state (stored,
+  // or in an older file where its path puts it), rounded as a stored position is. An older
+  // file without its scene cannot say where the intruder was.
   if (info_.scene_toml.empty())
     throw sim::InputError("drag: the run file holds neither positions nor its scene, so the intruder's path is "
                           "unknown; give the averaging window with --window T0:T1");
