@@ -15,6 +15,7 @@
 #include "apps/report_fabric.hpp"
 #include "apps/resumable_run.hpp"
 #include "apps/run_checkpoints.hpp"
+#include "apps/run_warnings.hpp"
 #include "demo_scene.hpp"
 #include "apps/progress_line.hpp"
 #include "apps/run_writer_options.hpp"
@@ -23,7 +24,6 @@
 #include "sim/run_writer.hpp"
 #include "sim/scene_loader.hpp"
 #include "sim/simulation.hpp"
-#include "sim/time_step.hpp"
 #include "sim/xdmf_writer.hpp"
 
 namespace chainscope::apps {
@@ -79,40 +79,6 @@ void check_thread_count(int threads) {
                                       threads, processors));
 }
 
-// Above kDtWarnFraction of the smallest Rayleigh time contacts are resolved poorly
-// (docs/physics.md, section 7): the run goes on, with a warning.
-void warn_long_time_step(double dt, double rayleigh_time) {
-  if (!(dt > sim::kDtWarnFraction * rayleigh_time)) return;
-  fmt::print(stderr,
-             "chainscope: warning: the time step {:.3g} s is {:.2g} of the smallest Rayleigh time t_R = {:.3g} s; above "
-             "{} t_R contacts are resolved poorly (a grain-grain rebound is off by 5 to 9 % at 0.5 t_R, docs/physics.md, "
-             "section 7): run.dt <= {:.2g} s keeps within it\n",
-             dt, dt / rayleigh_time, rayleigh_time, sim::kDtWarnFraction, sim::kDtWarnFraction * rayleigh_time);
-}
-
-// Past this a run file is worth a warning before the run (docs/cli.md, section 2).
-constexpr double kLargeRunFileBytes = 20e9;
-
-// A frame interval below the time step, or frames that will fill a disk, are warned about
-// before the run: the frames alone (positions, velocities, angles: 24 bytes a body) are a
-// lower bound of the run file's size.
-void warn_frame_output(const sim::Scene& scene, const sim::Simulation& simulation) {
-  if (!scene.output.frames) return;
-  const double dt = simulation.info().dt;
-  const auto frames = simulation.planned_frames();
-  const double bytes = 24.0 * static_cast<double>(frames) * static_cast<double>(simulation.info().bodies.size());
-  if (scene.run.frame_interval < dt)
-    fmt::print(stderr,
-               "chainscope: warning: run.frame_interval = {:.3g} s is shorter than the time step {:.3g} s: a frame "
-               "every step, {} frames\n",
-               scene.run.frame_interval, dt, frames);
-  if (bytes > kLargeRunFileBytes)
-    fmt::print(stderr,
-               "chainscope: warning: {} frames of {} bodies: the run file will take at least {:.0f} GB; a larger "
-               "run.frame_interval (now {:.3g} s) or output.contacts = false makes it smaller\n",
-               frames, simulation.info().bodies.size(), bytes / 1e9, scene.run.frame_interval);
-}
-
 // The lines that say what will run: the scene, the packing or grain file, the
 // relaxation, the time step (with a warning above kDtWarnFraction of t_R).
 void print_plan(const SimulateOptions& o, const sim::Scene& scene, const sim::PrepareSummary& prep,
@@ -130,8 +96,7 @@ void print_plan(const SimulateOptions& o, const sim::Scene& scene, const sim::Pr
                prep.relax_seconds, prep.at_rest ? "all grains at rest" : "stopped at run.relax_time");
   fmt::print("time step: {:.4g} s{} (smallest Rayleigh time {:.4g} s); {} steps, {} threads\n", info.dt,
              scene.run.dt ? "" : " (auto)", simulation.rayleigh_time(), simulation.total_steps(), simulation.threads());
-  warn_long_time_step(info.dt, simulation.rayleigh_time());
-  warn_frame_output(scene, simulation);
+  warn_before_run(scene, simulation);
 }
 
 void print_summary(const sim::RunSummary& s, const sim::RunInfo& info, const sim::Scene& scene,

@@ -12,6 +12,7 @@
 #include "apps/csv_table.hpp"
 #include "apps/report_csv.hpp"
 #include "apps/reported_run.hpp"
+#include "apps/run_warnings.hpp"
 #include "sim/errors.hpp"
 #include "sim/run_state.hpp"
 #include "sim/scene_loader.hpp"
@@ -39,6 +40,7 @@ sim::RunSummary simulate(const SweepPlan& plan, const SweepRun& run, const fs::p
   const sim::Scene scene = sim::load_scene_string(plan.scene_toml, plan.scene_origin, plan.scene_dir, run.overrides);
   sim::Simulation simulation(scene, sim::scene_to_toml(scene), plan.threads);
   simulation.prepare();
+  warn_before_run(scene, simulation);
   return run_with_reports(simulation, scene, dir, true);
 }
 

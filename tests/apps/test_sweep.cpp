@@ -197,6 +197,18 @@ TEST_F(Sweep, AKilledRunIsResumedFromItsCheckpointToTheSameResults) {
   EXPECT_FALSE(fs::exists(dir_ / "cut" / run_dir / "run.h5.state"));
 }
 
+// Each run is warned about as `simulate` warns (docs/cli.md, section 2): here a time step of
+// half the Rayleigh time.
+TEST_F(Sweep, ARunIsWarnedAboutAsSimulateWarns) {
+  tiny_scene();
+  sweep_file("scene = \"tiny.toml\"\nseeds = 1\n[vary]\n\"run.dt\" = [1e-4]\n");
+  const CommandResult r = run(words({chainscope_binary(), "sweep sweep.toml -o out"}));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("chainscope: warning: the time step 0.0001 s is 0.5 of the smallest Rayleigh time"),
+            std::string::npos)
+      << r.err;
+}
+
 TEST_F(Sweep, ThreeMpiRanksShareTheRunsAndGiveTheSameSummary) {
   if (sanitized()) GTEST_SKIP() << "OpenMPI's own allocations are not chainscope's; the release suite runs this";
   ASSERT_TRUE(have_program("mpirun")) << "mpirun (Debian package openmpi-bin) is missing: run scripts/setup.sh";
