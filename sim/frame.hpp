@@ -13,6 +13,11 @@ namespace chainscope::sim {
 
 // body_b of a wall contact (docs/run_file.md, section 1.5).
 enum WallId : std::int32_t { kWallLeft = -1, kWallRight = -2, kWallBottom = -3, kWallTop = -4 };
+// "left", "right", "bottom", "top" for a WallId; "" for anything else.
+inline const char* wall_name(std::int32_t id) {
+  constexpr const char* kNames[] = {"left", "right", "bottom", "top"};
+  return id <= -1 && id >= -4 ? kNames[-1 - id] : "";
+}
 
 enum class BodyKind : std::uint8_t { kGrain = 0, kIntruder = 1 };
 

@@ -85,7 +85,7 @@ void boundary_contacts_range(WorldState& s, std::size_t begin, std::size_t end, 
     }
     if (overlap > s.max_overlap * r)
       note_blow_up(blow, fmt::format("overlap of grain {} with {} is {:.3g} of its radius (limit run.max_overlap = {})", a,
-                                         other >= 0 ? std::string("the intruder") : fmt::format("wall {}", other), overlap / r,
+                                         other >= 0 ? std::string("the intruder") : fmt::format("the {} wall ({})", wall_name(other), other), overlap / r,
                                          s.max_overlap),
                    a, other);
   }

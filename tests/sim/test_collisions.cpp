@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <tuple>
 
 #include "common/test_scenes.hpp"
 #include "common/tolerance.hpp"
@@ -139,3 +141,20 @@ TEST_P(IntruderCollision, ReboundsWithNominalRestitution) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Speeds, IntruderCollision, ::testing::Values(0.01, 0.2));
+
+// A grain driven into a wall past run.max_overlap stops the run with a message that names
+// the wall by its side and its code (docs/errors.md, section 5.1).
+TEST(WallBlowUp, NamesTheWallBySide) {
+  sim::Scene s = isolated_scene(0.04);
+  s.run.max_overlap = 0.05;
+  const double r = 0.002;
+  for (const auto& [x, y, vx, vy, side] : {std::tuple{-0.0175, 0.0, -2.0, 0.0, "the left wall (-1)"},
+                                           std::tuple{0.0, 0.0175, 0.0, 2.0, "the top wall (-4)"}}) {
+    sim::World w(s, {{x, y, r, vx, vy, 0.0}}, 1e-6);
+    w.initialize(true);
+    for (int k = 0; k < 20000 && !w.blow_up().detected; ++k) w.step(false);
+    ASSERT_TRUE(w.blow_up().detected) << side;
+    EXPECT_NE(w.blow_up().what.find(std::string("overlap of grain 0 with ") + side), std::string::npos)
+        << w.blow_up().what;
+  }
+}
