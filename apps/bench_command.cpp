@@ -17,6 +17,7 @@
 #include "apps/work_queue.hpp"
 #include "sim/errors.hpp"
 #include "sim/scene_loader.hpp"
+#include "sim/whole_file.hpp"
 
 namespace chainscope::apps {
 
@@ -238,12 +239,29 @@ void run(const BenchOptions& o) {
   const std::filesystem::path work = std::filesystem::absolute(
       o.work_dir.empty() ? std::filesystem::temp_directory_path() / fmt::format("chainscope-bench-{}", getpid())
                          : std::filesystem::path(o.work_dir));
-  if (std::filesystem::exists(work) && !std::filesystem::is_empty(work))
-    throw sim::InputError(fmt::format("--work-dir {}: exists and is not empty", work.string()));
+  // A folder of an earlier attempt of this bench (killed, a time limit) is taken up where it
+  // ended: finished runs are kept, killed ones resumed from their checkpoints.
+  const std::filesystem::path plan_file = work / "bench_plan.txt";
+  const std::string plan_text = plan_fingerprint(plan);
+  const bool again = std::filesystem::exists(plan_file);
+  if (again && sim::read_whole_file(plan_file) != plan_text)
+    throw sim::InputError(fmt::format("--work-dir {}: holds the runs of another bench (its bench_plan.txt lists other "
+                                      "runs); give an empty or new folder",
+                                      work.string()));
+  if (!again && std::filesystem::exists(work) && !std::filesystem::is_empty(work))
+    throw sim::InputError(fmt::format("--work-dir {}: exists and is neither empty nor the folder of an earlier "
+                                      "attempt of this bench",
+                                      work.string()));
   queue->barrier();  // every rank has looked at the folder before any writes into it
+  if (queue->is_root() && !again) {
+    std::filesystem::create_directories(work);
+    if (!sim::write_whole_file(plan_file, plan_text))
+      throw sim::RuntimeFailure(fmt::format("bench: cannot write {}", plan_file.string()));
+  }
   if (queue->is_root())
-    fmt::print("chainscope bench: {} runs of the {} on {} process{} (work in {})\n", plan.variants.size(),
-               plan.scene_origin, queue->size(), queue->size() == 1 ? "" : "es", work.string());
+    fmt::print("chainscope bench: {} runs of the {} on {} process{} (work in {}{})\n", plan.variants.size(),
+               plan.scene_origin, queue->size(), queue->size() == 1 ? "" : "es", work.string(),
+               again ? ", an earlier attempt's: its finished runs are kept, killed ones resumed" : "");
   std::fflush(stdout);
   std::vector<BenchResult> done;
   const auto results = run_bench(plan, work, *queue, [&](const BenchResult& r) {

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <map>
 #include <numeric>
+#include <optional>
 #include <tuple>
 
 #include "apps/csv_table.hpp"
@@ -15,8 +16,11 @@
 #include "apps/sweep_plan.hpp"
 #include "graph/network.hpp"
 #include "sim/errors.hpp"
+#include "sim/run_reader.hpp"
+#include "sim/run_state.hpp"
 #include "sim/scene_loader.hpp"
 #include "sim/simulation.hpp"
+#include "sim/whole_file.hpp"
 
 namespace chainscope::apps {
 
@@ -240,6 +244,8 @@ std::filesystem::path packing_file(const std::filesystem::path& work_dir, std::u
 }
 
 void write_packing(const BenchPlan& plan, const std::filesystem::path& work_dir, std::uint64_t seed) {
+  // An earlier attempt's packing (renamed into place whole) is the same packing.
+  if (std::filesystem::exists(packing_file(work_dir, seed))) return;
   std::vector<std::string> sets;
   if (seed != 0) sets.push_back(fmt::format("grains.seed={}", seed));
   const sim::Scene scene = sim::load_scene_string(plan.scene_toml, plan.scene_origin, plan.scene_dir, sets);
@@ -248,11 +254,34 @@ void write_packing(const BenchPlan& plan, const std::filesystem::path& work_dir,
   const auto& g = s.world().grains();
   std::vector<sim::GrainInit> out;
   for (std::size_t k = 0; k < g.size(); ++k) out.push_back({g.x[k], g.y[k], g.radius[k], 0.0, 0.0, 0.0});
-  sim::write_grain_file(packing_file(work_dir, seed), out);
+  const std::filesystem::path part(packing_file(work_dir, seed).string() + ".part");
+  sim::write_grain_file(part, out);
+  std::filesystem::rename(part, packing_file(work_dir, seed));
 }
 
-// Runs variant i from its seed's packing in work_dir/run<i>.
-BenchResult run_variant(const BenchPlan& plan, const std::filesystem::path& work_dir, std::size_t i) {
+std::string measured_text(const BenchResult& r);
+BenchResult from_measured_text(const BenchVariant& v, const std::string& text);
+
+// What a finished run leaves in its folder: measured_text() of its result.
+constexpr const char* kMeasured = "measured.txt";
+
+// The run's part of a result: what its summary says (the observables come from its reports).
+BenchResult of_run(const BenchVariant& v, double dt, const sim::RunSummary& sum) {
+  BenchResult r;
+  r.variant = v;
+  r.dt = dt;
+  r.grains = sum.grains;
+  r.steps = sum.steps;
+  r.wall_seconds = sum.wall_seconds;
+  r.ns_per_grain_step = sum.ns_per_grain_step;
+  r.awake_fraction = sum.awake_fraction;
+  r.rebuilds = sum.neighbour_builds;
+  return r;
+}
+
+// Variant i from its seed's packing, run from the start in `dir`.
+BenchResult fresh_variant(const BenchPlan& plan, const std::filesystem::path& work_dir, const std::filesystem::path& dir,
+                          std::size_t i) {
   const BenchVariant& v = plan.variants[i];
   std::filesystem::path grains = packing_file(work_dir, v.seed);
   if (v.perturbation != 0.0) {
@@ -263,27 +292,47 @@ BenchResult run_variant(const BenchPlan& plan, const std::filesystem::path& work
   }
   auto overrides = with(v.overrides, {"grains.file=" + grains.string()});
   const sim::Scene scene = sim::load_scene_string(plan.scene_toml, plan.scene_origin, plan.scene_dir, overrides);
-  const std::filesystem::path dir = work_dir / fmt::format("run{:02}", i);
+  std::filesystem::remove_all(dir);  // what a run killed before its first checkpoint left
   std::filesystem::create_directories(dir);
   sim::Simulation sim(scene, sim::scene_to_toml(scene), v.threads);
   sim.prepare();
   const sim::RunSummary sum = run_with_reports(sim, scene, dir, false);
 
-  BenchResult r;
-  r.variant = v;
-  r.dt = sim.info().dt;
-  r.grains = sum.grains;
-  r.steps = sum.steps;
-  r.wall_seconds = sum.wall_seconds;
-  r.ns_per_grain_step = sum.ns_per_grain_step;
-  r.awake_fraction = sum.awake_fraction;
-  r.rebuilds = sum.neighbour_builds;
+  return of_run(v, sim.info().dt, sum);
+}
+
+// The result of variant i from a run killed in an earlier attempt, finished from its
+// checkpoint (docs/run_file.md, section 6).
+BenchResult resumed_variant(const BenchPlan& plan, const std::filesystem::path& dir, std::size_t i) {
+  const BenchVariant& v = plan.variants[i];
+  const sim::RunSummary sum = resume_with_reports(dir, v.threads, false);
+  return of_run(v, sim::RunReader(dir / "run.h5").info().dt, sum);
+}
+
+// Runs variant i from its seed's packing in work_dir/run<i>; an earlier attempt's finished
+// run is taken as it is, a killed one resumed from its checkpoint if it has one.
+BenchResult run_variant(const BenchPlan& plan, const std::filesystem::path& work_dir, std::size_t i) {
+  const BenchVariant& v = plan.variants[i];
+  const std::filesystem::path dir = work_dir / fmt::format("run{:02}", i);
+  if (std::filesystem::exists(dir / kMeasured)) return from_measured_text(v, sim::read_whole_file(dir / kMeasured));
+  std::optional<BenchResult> resumed;
+  if (std::filesystem::exists(dir / "run.h5.part") && std::filesystem::exists(sim::run_state_path(dir / "run.h5"))) {
+    try {
+      resumed = resumed_variant(plan, dir, i);
+      fmt::print("bench: {} resumed from its checkpoint\n", v.name());
+    } catch (const sim::InputError& e) {
+      fmt::print(stderr, "bench: {} cannot be resumed ({}); it runs again from the start\n", v.name(), e.what());
+    }
+  }
+  BenchResult r = resumed ? *resumed : fresh_variant(plan, work_dir, dir, i);
   const RunMetrics m = read_run_metrics(dir);
   r.drag = m.drag;
   r.z = m.z[static_cast<std::size_t>(graph::Network::kAll)];
   r.rho = m.rho[static_cast<std::size_t>(graph::Network::kAll)];
   r.length = m.length;
   r.breaks = m.breaks;
+  if (!sim::write_whole_file(dir / kMeasured, measured_text(r)))
+    throw sim::RuntimeFailure(fmt::format("bench: cannot write {}", (dir / kMeasured).string()));
   return r;
 }
 
@@ -323,6 +372,16 @@ BenchResult from_measured_text(const BenchVariant& v, const std::string& text) {
 }
 
 }  // namespace
+
+std::string plan_fingerprint(const BenchPlan& plan) {
+  std::string text = plan.scene_toml + "\n";
+  for (const BenchVariant& v : plan.variants) {
+    text += fmt::format("{} | threads {} | perturbation {} | seed {} |", v.name(), v.threads, v.perturbation, v.seed);
+    for (const std::string& o : v.overrides) text += " " + o;
+    text += "\n";
+  }
+  return text;
+}
 
 std::vector<BenchResult> run_bench(const BenchPlan& plan, const std::filesystem::path& work_dir, WorkQueue& queue,
                                    const std::function<void(const BenchResult&)>& on_result) {

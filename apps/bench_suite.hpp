@@ -100,10 +100,17 @@ std::vector<EnsembleRow> summarise_ensemble(const std::vector<BenchResult>& resu
 // disjoint seed ranges run at once. Throws InputError naming the file and the row.
 std::vector<BenchResult> read_bench_table(const std::filesystem::path& path);
 
+// The plan as text (its scene, then one line per variant): an earlier attempt of the same
+// bench wrote the same text in its work folder.
+std::string plan_fingerprint(const BenchPlan& plan);
+
 // Runs every variant in `work_dir` (created; run files and reports go there; under MPI a
 // folder every rank sees), the longest first, shared by the processes of `queue`
-// (apps/work_queue.hpp). Rank 0 gets the results in plan order, `on_result` called on each
-// at the end; the other ranks get none.
+// (apps/work_queue.hpp). A folder of an earlier attempt of the same plan is taken up where
+// it ended: a run that finished (its run<i>/measured.txt) is not run again, one that was
+// killed after a checkpoint is resumed from it (docs/run_file.md, section 6), any other
+// runs from the start. Rank 0 gets the results in plan order, `on_result` called on each at
+// the end; the other ranks get none.
 std::vector<BenchResult> run_bench(const BenchPlan& plan, const std::filesystem::path& work_dir, WorkQueue& queue,
                                    const std::function<void(const BenchResult&)>& on_result);
 

@@ -2,12 +2,10 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <algorithm>
-#include <fstream>
 #include <optional>
-#include <sstream>
 
 #include "apps/csv_table.hpp"
 #include "apps/report_csv.hpp"
@@ -28,12 +26,6 @@ namespace fs = std::filesystem;
 constexpr const char* kMetrics = "metrics.csv";
 constexpr const char* kScene = "scene.toml";  // the run's resolved scene, written first
 
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // Simulates with the three reports in-situ and returns the summary of the run.
 sim::RunSummary simulate(const SweepPlan& plan, const SweepRun& run, const fs::path& dir) {
@@ -48,7 +40,7 @@ sim::RunSummary simulate(const SweepPlan& plan, const SweepRun& run, const fs::p
 
 bool sweep_run_finished(const fs::path& folder, const std::string& scene_toml) {
   if (!fs::exists(folder / kMetrics)) return false;
-  if (read_text(folder / kScene) != scene_toml)
+  if (sim::read_whole_file(folder / kScene) != scene_toml)
     throw sim::InputError(fmt::format("{} holds a finished run of another scene than the sweep file now gives (see its "
                                       "{}); write this sweep to another folder with -o, or move that one away",
                                       folder.string(), kScene));
@@ -58,7 +50,7 @@ bool sweep_run_finished(const fs::path& folder, const std::string& scene_toml) {
 bool resumable_attempt(const fs::path& folder, const std::string& scene_toml) {
   std::error_code ec;
   return fs::exists(folder / "run.h5.part", ec) && fs::exists(sim::run_state_path(folder / "run.h5"), ec) &&
-         read_text(folder / kScene) == scene_toml;
+         sim::read_whole_file(folder / kScene) == scene_toml;
 }
 
 void clear_for_resume(const fs::path& folder) {

@@ -263,7 +263,7 @@ const std::vector<SceneKey>& scene_keys() {
       {.kind = Number{KEY(output.checkpoint_interval), 60.0, kNonNegative},
        .unit = "s",
        .help = "wall time between checkpoints in `RUN.h5.state`, from which `simulate --resume` continues a run",
-       .note = "0: after every block of steps",
+       .note = "0: after every block of steps (every step with `speed.frame_skip` = false)",
        .more = "`docs/run_file.md`, section 6",
        .comment = "s of wall time between checkpoints (simulate --resume)"},
   };

@@ -20,4 +20,14 @@ bool write_whole_file(const std::filesystem::path& path, std::string_view text) 
   return true;
 }
 
+std::string read_whole_file(const std::filesystem::path& path) {
+  std::string text;
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (f == nullptr) return text;
+  char buf[4096];
+  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, f)) > 0;) text.append(buf, n);
+  std::fclose(f);
+  return text;
+}
+
 }  // namespace chainscope::sim

@@ -209,6 +209,44 @@ TEST_F(Sweep, ARunIsWarnedAboutAsSimulateWarns) {
       << r.err;
 }
 
+// A bench ensemble killed part way is taken up by the same command with the same
+// --work-dir: finished runs kept, killed ones resumed from their checkpoints; the summary is
+// the uninterrupted one's, byte for byte. A folder of another bench is refused.
+TEST_F(Sweep, AKilledBenchEnsembleIsTakenUpWhereItEnded) {
+  tiny_scene();
+  // A checkpoint every 20 ms of wall time (the reference runs record every step, so a
+  // checkpoint after every block would be one a step).
+  const std::string args = "bench --scene tiny.toml --seeds 2 --set run.duration=0.1 "
+                           "--set output.checkpoint_interval=0.02 --machine t";
+  const CommandResult whole = run(words({chainscope_binary(), args, "-o whole/t.csv --work-dir w1"}));
+  ASSERT_EQ(whole.exit_code, 0) << whole.err;
+  {
+    std::vector<std::string> argv{"bench", "--scene", (dir_ / "tiny.toml").string(), "--seeds", "2", "--set",
+                                  "run.duration=0.1", "--set", "output.checkpoint_interval=0.02", "--machine", "t",
+                                  "-o", (dir_ / "cut" / "t.csv").string(), "--work-dir", (dir_ / "w2").string()};
+    ChildProcess child(argv, dir_ / "err.txt");
+    bool finished_one = false;
+    for (int tries = 0; tries < 6000 && !finished_one && child.running(); ++tries) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      for (const char* r : {"run00", "run01", "run02", "run03"})
+        finished_one = finished_one || fs::exists(dir_ / "w2" / r / "measured.txt");
+    }
+    ::kill(child.pid(), SIGKILL);
+    ASSERT_TRUE(WIFSIGNALED(child.wait())) << "the bench ended before it was killed";
+  }
+  ASSERT_TRUE(fs::exists(dir_ / "w2" / "bench_plan.txt"));
+  const CommandResult again = run(words({chainscope_binary(), args, "-o cut/t.csv --work-dir w2"}));
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_NE(again.out.find("an earlier attempt's"), std::string::npos) << again.out;
+  EXPECT_EQ(slurp(dir_ / "cut" / "t-summary.csv"), slurp(dir_ / "whole" / "t-summary.csv"));
+
+  fs::create_directories(dir_ / "w3");
+  std::ofstream(dir_ / "w3" / "bench_plan.txt") << "another bench\n";
+  const CommandResult other = run(words({chainscope_binary(), args, "-o other/t.csv --work-dir w3"}));
+  EXPECT_EQ(other.exit_code, 1);
+  EXPECT_NE(other.err.find("holds the runs of another bench"), std::string::npos) << other.err;
+}
+
 TEST_F(Sweep, ThreeMpiRanksShareTheRunsAndGiveTheSameSummary) {
   if (sanitized()) GTEST_SKIP() << "OpenMPI's own allocations are not chainscope's; the release suite runs this";
   ASSERT_TRUE(have_program("mpirun")) << "mpirun (Debian package openmpi-bin) is missing: run scripts/setup.sh";
