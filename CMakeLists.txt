@@ -13,7 +13,8 @@ option(CHAINSCOPE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSan
 option(CHAINSCOPE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(CHAINSCOPE_BUILD_BENCH "Build the Google Benchmark kernels" ON)
 # libFuzzer targets of the input readers (docs/fuzzing.md). Needs clang; builds only
-# tests/fuzz/ and the sim/ sources the readers are made of, instrumented with ASan+UBSan.
+# tests/fuzz/ and the libraries the readers are in (sim/model, sim/scene, sim/io), instrumented
+# with ASan+UBSan.
 option(CHAINSCOPE_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; nothing else is built)" OFF)
 if(CHAINSCOPE_FUZZ AND NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "CHAINSCOPE_FUZZ=ON needs clang (CC=clang CXX=clang++, e.g. `cmake --preset fuzz`)")
@@ -48,6 +49,10 @@ if(CHAINSCOPE_FUZZ)
   target_compile_options(chainscope_options INTERFACE
     -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(chainscope_options INTERFACE -fsanitize=address,undefined)
+  # The readers' libraries only, not the simulator.
+  add_subdirectory(sim/model)
+  add_subdirectory(sim/scene)
+  add_subdirectory(sim/io)
   add_subdirectory(tests/fuzz)
   return()
 endif()

@@ -9,7 +9,7 @@ list(FILTER APP_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
 add_library(chainscope_apps STATIC ${APP_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/commands.hpp)
 set_target_properties(chainscope_apps PROPERTIES LINKER_LANGUAGE CXX)
 target_include_directories(chainscope_apps PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(chainscope_apps PUBLIC chainscope_tracking chainscope_graph chainscope_sim CLI11::CLI11 fmt::fmt PkgConfig::CAIRO)
+target_link_libraries(chainscope_apps PUBLIC chainscope_tracking chainscope_graph chainscope_sim chainscope_io chainscope_scene CLI11::CLI11 fmt::fmt PkgConfig::CAIRO)
 
 add_executable(chainscope main.cpp)
 target_link_libraries(chainscope PRIVATE chainscope_apps)

@@ -13,11 +13,11 @@
 #include "apps/bench_suite.hpp"
 #include "apps/commands.hpp"
 #include "apps/plot.hpp"
-#include "apps/report_csv.hpp"
+#include "sim/io/csv_writer.hpp"
 #include "apps/work_queue.hpp"
-#include "sim/errors.hpp"
-#include "sim/scene_loader.hpp"
-#include "sim/whole_file.hpp"
+#include "sim/model/errors.hpp"
+#include "sim/scene/scene_loader.hpp"
+#include "sim/io/whole_file.hpp"
 
 namespace chainscope::apps {
 
@@ -81,7 +81,7 @@ void print_row(const BenchResult& r, const BenchResult& ref) {
 
 // Every run with its errors against its baseline. `read_bench_table` reads this back.
 void write_csv(const std::filesystem::path& path, const std::string& machine, const std::vector<BenchResult>& rs) {
-  CsvWriter w(path, {"machine", "variant", "kind", "baseline", "rule", "threads", "overrides", "dt", "grains", "steps",
+  sim::CsvWriter w(path, {"machine", "variant", "kind", "baseline", "rule", "threads", "overrides", "dt", "grains", "steps",
                      "wall_seconds", "ns_per_grain_step", "awake_fraction", "rebuilds", "drag_mean", "drag_stderr",
                      "drag_error", "drag_error_rel", "drag_error_sigmas", "z_mean", "z_stderr", "z_error", "z_error_sigmas",
                      "rho_mean", "rho_stderr", "rho_error", "rho_error_sigmas", "length_over_dg", "length_stderr",
@@ -131,7 +131,7 @@ void draw(const std::filesystem::path& path, const std::vector<BenchResult>& rs)
 // The ensemble summary: each variant against its baseline, paired by seed, with the bars of
 // summarise_ensemble.
 void write_summary(const std::filesystem::path& path, const std::string& machine, const std::vector<EnsembleRow>& rows) {
-  CsvWriter w(path, {"machine", "rule", "variant", "baseline", "observable", "pairs", "baseline_mean", "baseline_stderr",
+  sim::CsvWriter w(path, {"machine", "rule", "variant", "baseline", "observable", "pairs", "baseline_mean", "baseline_stderr",
                      "variant_mean", "variant_stderr", "difference", "difference_stderr", "bar", "within_bar", "resolved"});
   fmt::print("\nensemble, paired by seed (variant - baseline, same packing):\n");
   fmt::print("{:<8} {:<20} {:<11} {:<15} {:>5} {:>11} {:>9} {:>11} {:>9} {:>11} {:>9} {:>9} {:>6} {:>8}\n", "rule", "variant",

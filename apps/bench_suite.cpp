@@ -10,17 +10,17 @@
 #include <optional>
 #include <tuple>
 
-#include "apps/csv_table.hpp"
+#include "sim/io/csv_table.hpp"
 #include "apps/reported_run.hpp"
 #include "apps/run_metrics.hpp"
 #include "apps/sweep_plan.hpp"
 #include "graph/network.hpp"
-#include "sim/errors.hpp"
-#include "sim/run_reader.hpp"
+#include "sim/model/errors.hpp"
+#include "sim/io/run_reader.hpp"
 #include "sim/run_state.hpp"
-#include "sim/scene_loader.hpp"
+#include "sim/scene/scene_loader.hpp"
 #include "sim/simulation.hpp"
-#include "sim/whole_file.hpp"
+#include "sim/io/whole_file.hpp"
 
 namespace chainscope::apps {
 
@@ -195,16 +195,16 @@ std::vector<EnsembleRow> summarise_ensemble(const std::vector<BenchResult>& resu
 }
 
 std::vector<BenchResult> read_bench_table(const std::filesystem::path& path) {
-  const CsvTable t = read_csv_table(path);
+  const sim::CsvTable t = sim::read_csv_table(path);
   for (const char* c : {"kind", "baseline", "rule", "seed", "threads", "drag_mean", "z_mean", "rho_mean", "length_over_dg",
                         "breaks"})
     if (std::find(t.columns.begin(), t.columns.end(), c) == t.columns.end())
       throw sim::InputError(fmt::format("{}: no column `{}`: not a table of `chainscope bench --seeds`", path.string(), c));
   std::vector<BenchResult> out;
   for (std::size_t k = 0; k < t.rows.size(); ++k) {
-    const CsvRow& row = t.rows[k];
+    const sim::CsvRow& row = t.rows[k];
     const std::size_t line = k + 2;
-    const auto num = [&](const char* column) { return csv_number(row, column, path, line); };
+    const auto num = [&](const char* column) { return sim::csv_number(row, column, path, line); };
     const auto text = [&](const char* column) {
       const auto it = row.find(column);
       return it == row.end() ? std::string() : it->second;

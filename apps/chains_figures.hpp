@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "graph/contact_graph.hpp"
-#include "sim/frame.hpp"
+#include "sim/model/run_info.hpp"
 #include "tracking/break_drag.hpp"
 #include "tracking/chain_events.hpp"
 #include "tracking/creep.hpp"

@@ -12,9 +12,9 @@
 #include <string>
 
 #include "apps/chains_figures.hpp"
-#include "apps/report_csv.hpp"
+#include "sim/io/csv_writer.hpp"
 #include "apps/report_options.hpp"
-#include "sim/errors.hpp"
+#include "sim/model/errors.hpp"
 
 namespace chainscope::apps {
 
@@ -135,7 +135,7 @@ struct ChainReport::Impl final : tracking::ChainListener {
 
 void ChainReport::Impl::write() {
   {
-    CsvWriter w(dir / "chains.csv",
+    sim::CsvWriter w(dir / "chains.csv",
                 {"chain", "n_grains", "formed_time", "last_time", "broken_time", "lifetime", "lifetime_over_tc",
                  "broken_link", "orientation", "reaches_wall", "bodies", "formed_frame", "last_frame",
                  "broken_frame", "lifetime_frames", "angle_deg", "missing_links", "longest_seen"});
@@ -153,13 +153,13 @@ void ChainReport::Impl::write() {
     return a.label < b.label;
   });
   {
-    CsvWriter w(dir / "creep.csv",
+    sim::CsvWriter w(dir / "creep.csv",
                 {"chain", "label", "body", "fraction", "time", "ds", "ds_parallel", "ds_transverse"});
     for (const auto& p : points) w.row(p.chain, p.label, p.body, p.fraction, p.time, p.ds, p.ds_parallel, p.ds_transverse);
   }
   const auto means = creep.ensemble().means();
   {
-    CsvWriter w(dir / "creep_mean.csv",
+    sim::CsvWriter w(dir / "creep_mean.csv",
                 {"orientation", "fraction", "label", "ds_mean", "ds_stderr", "chains", "ds_parallel_mean",
                  "ds_parallel_stderr", "ds_transverse_mean", "ds_transverse_stderr"});
     for (const auto& m : means)
@@ -167,7 +167,7 @@ void ChainReport::Impl::write() {
             m.ds_parallel_mean, m.ds_parallel_stderr, m.ds_transverse_mean, m.ds_transverse_stderr);
   }
   {
-    CsvWriter w(dir / "creep_extent.csv", {"orientation", "fraction", "threshold", "still_from_label", "last_label", "chains"});
+    sim::CsvWriter w(dir / "creep_extent.csv", {"orientation", "fraction", "threshold", "still_from_label", "last_label", "chains"});
     for (const auto o : {tracking::ChainOrientation::kParallel, tracking::ChainOrientation::kTransverse})
       for (const double f : opt.creep.fractions) {
         std::uint32_t last = 0;
@@ -179,10 +179,10 @@ void ChainReport::Impl::write() {
       }
   }
   {
-    CsvWriter w(dir / "breaks.csv",
+    sim::CsvWriter w(dir / "breaks.csv",
                 {"chain", "broken_link", "orientation", "n_grains", "last_time", "broken_time", "fd_last", "fd_broken",
                  "fd_before_mean", "fd_after_mean", "fd_change", "window", "complete"});
-    CsvWriter s(dir / "drag_breaks.csv", {"chain", "time", "time_from_last", "fx", "fy", "magnitude"});
+    sim::CsvWriter s(dir / "drag_breaks.csv", {"chain", "time", "time_from_last", "fx", "fy", "magnitude"});
     for (const auto& b : drag.breaks()) {
       const auto it = chains.find(b.chain);
       const std::size_t n = it != chains.end() ? it->second.size() : 0;

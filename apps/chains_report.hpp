@@ -14,7 +14,7 @@
 #include <optional>
 #include <string>
 
-#include "sim/event_sink.hpp"
+#include "sim/model/event_sink.hpp"
 #include "tracking/break_drag.hpp"
 #include "tracking/chain_tracker.hpp"
 #include "tracking/creep.hpp"

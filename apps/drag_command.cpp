@@ -9,7 +9,7 @@
 #include "apps/report_drag.hpp"
 #include "apps/report_options.hpp"
 #include "apps/report_replay.hpp"
-#include "sim/run_reader.hpp"
+#include "sim/io/run_reader.hpp"
 
 namespace chainscope::apps {
 

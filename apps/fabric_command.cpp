@@ -11,7 +11,7 @@
 #include "apps/report_options.hpp"
 #include "apps/report_replay.hpp"
 #include "apps/run_file_needs.hpp"
-#include "sim/run_reader.hpp"
+#include "sim/io/run_reader.hpp"
 
 namespace chainscope::apps {
 

@@ -8,7 +8,7 @@
 
 #include "graph/cavity.hpp"
 #include "graph/network.hpp"
-#include "sim/frame.hpp"
+#include "sim/model/run_info.hpp"
 
 namespace chainscope::apps {
 

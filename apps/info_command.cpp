@@ -10,8 +10,8 @@
 #include <string>
 
 #include "apps/commands.hpp"
-#include "sim/errors.hpp"
-#include "sim/run_reader.hpp"
+#include "sim/model/errors.hpp"
+#include "sim/io/run_reader.hpp"
 #include "sim/run_state.hpp"
 
 namespace chainscope::apps {
@@ -82,7 +82,7 @@ void run_info(const InfoOptions& o) {
   const std::filesystem::path path = o.run_file;
   const sim::RunReader reader(path);
   const sim::RunInfo& info = reader.info();
-  const sim::Scene& scene = info.scene;
+  const sim::Scene& scene = reader.scene();
   const std::size_t frames = reader.frame_count();
   const sim::RunWriterOptions stored = reader.stored_output();
   const bool has_scene = !info.scene_toml.empty();

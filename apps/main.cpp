@@ -12,8 +12,8 @@
 
 #include "apps/commands.hpp"
 #include "apps/work_queue.hpp"
-#include "sim/errors.hpp"
-#include "sim/hdf5_exit.hpp"
+#include "sim/model/errors.hpp"
+#include "sim/io/hdf5_exit.hpp"
 #ifdef CHAINSCOPE_WITH_MPI
 #include "apps/mpi/mpi_work_queue.hpp"
 #endif

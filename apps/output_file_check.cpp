@@ -4,7 +4,7 @@
 
 #include <system_error>
 
-#include "sim/errors.hpp"
+#include "sim/model/errors.hpp"
 
 namespace chainscope::apps {
 

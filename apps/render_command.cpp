@@ -10,8 +10,8 @@
 #include "apps/figure_network.hpp"
 #include "apps/report_options.hpp"
 #include "apps/run_file_needs.hpp"
-#include "sim/errors.hpp"
-#include "sim/run_reader.hpp"
+#include "sim/model/errors.hpp"
+#include "sim/io/run_reader.hpp"
 
 namespace chainscope::apps {
 

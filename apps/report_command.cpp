@@ -11,7 +11,7 @@
 
 #include "apps/chains_report.hpp"
 #include "apps/commands.hpp"
-#include "apps/csv_table.hpp"
+#include "sim/io/csv_table.hpp"
 #include "apps/figure_network.hpp"
 #include "apps/report_drag.hpp"
 #include "apps/report_fabric.hpp"
@@ -19,8 +19,8 @@
 #include "apps/report_page.hpp"
 #include "apps/report_replay.hpp"
 #include "apps/run_file_needs.hpp"
-#include "sim/errors.hpp"
-#include "sim/run_reader.hpp"
+#include "sim/model/errors.hpp"
+#include "sim/io/run_reader.hpp"
 
 namespace chainscope::apps {
 
@@ -35,10 +35,10 @@ struct ReportArgs {
 // The frame the page pictures: the one nearest the middle of the fabric's averaging
 // window, or the middle frame if the window is empty.
 std::size_t pictured_frame(const std::vector<double>& times, const std::filesystem::path& fabric_summary) {
-  const CsvTable s = read_csv_table(fabric_summary);
+  const sim::CsvTable s = sim::read_csv_table(fabric_summary);
   const double t = s.rows.empty() ? std::nan("")
-                                  : 0.5 * (csv_number(s.rows[0], "window_start", fabric_summary, 2) +
-                                           csv_number(s.rows[0], "window_end", fabric_summary, 2));
+                                  : 0.5 * (sim::csv_number(s.rows[0], "window_start", fabric_summary, 2) +
+                                           sim::csv_number(s.rows[0], "window_end", fabric_summary, 2));
   if (!std::isfinite(t)) return times.size() / 2;
   std::size_t best = 0;
   for (std::size_t k = 1; k < times.size(); ++k)
@@ -93,6 +93,7 @@ void run_report(const ReportArgs& a) {
   ReportPageInput in;
   in.run_file = a.run;
   in.info = reader.info();
+  in.scene = reader.scene();
   in.complete = reader.complete();
   in.frames = times.size();
   in.first_time = times.front();

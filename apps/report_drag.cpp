@@ -7,7 +7,7 @@
 #include "apps/plot.hpp"
 #include "apps/report_options.hpp"
 #include "graph/drag_statistics.hpp"
-#include "sim/errors.hpp"
+#include "sim/model/errors.hpp"
 
 namespace chainscope::apps {
 
@@ -67,7 +67,7 @@ void DragReport::on_finish() {
     }
   const graph::DragStatistics st = graph::drag_statistics(samples_, window, info_.intruder_floor_friction);
   {
-    CsvWriter csv(folder_ / "drag_summary.csv", {"window_start", "window_end", "mean", "stderr", "std", "max",
+    sim::CsvWriter csv(folder_ / "drag_summary.csv", {"window_start", "window_end", "mean", "stderr", "std", "max",
                                                  "intruder_floor_friction", "samples"});
     csv.row(window.start, window.end, st.mean, st.std_error, st.std, st.max, st.intruder_floor_friction, st.samples);
   }

@@ -13,10 +13,10 @@
 #include <optional>
 #include <vector>
 
-#include "apps/report_csv.hpp"
+#include "sim/io/csv_writer.hpp"
 #include "graph/regions.hpp"
 #include "graph/time_window.hpp"
-#include "sim/event_sink.hpp"
+#include "sim/model/event_sink.hpp"
 
 namespace chainscope::apps {
 
@@ -43,7 +43,7 @@ class DragReport final : public sim::EventSink {
   sim::RunInfo info_;
   graph::Box roi_;
   std::int64_t intruder_ = -1;
-  CsvWriter csv_;
+  sim::CsvWriter csv_;
   std::vector<sim::DragSample> samples_;
   std::vector<double> frame_times_, intruder_x_;
   bool started_ = false, finished_ = false;

@@ -47,7 +47,7 @@ void FabricReport::on_start(const sim::RunInfo& info) {
   info_ = info;
   regions_ = std::make_unique<graph::Regions>(graph::cell_box(info), options_.regions);
   cavity_ = std::make_unique<graph::CavityFinder>(info, options_.cavity);
-  d_g_ = info.scene.mean_grain_diameter();
+  d_g_ = info.geometry.mean_grain_diameter;
   intruder_ = info.bodies.intruder_index();
   folder_ = make_report_folder(out_dir_, "fabric");
   fabric_csv_.open(folder_ / "fabric.csv", {"time", "network", "region", "n", "z", "rho", "r1", "r2", "angle_deg"});
@@ -121,7 +121,7 @@ void FabricReport::on_finish() {
 }
 
 void FabricReport::write_summary(const graph::TimeWindow& window, const std::vector<std::size_t>& in_window) {
-  CsvWriter csv(folder_ / "fabric_summary.csv", {"network", "region", "window_start", "window_end", "z_mean",
+  sim::CsvWriter csv(folder_ / "fabric_summary.csv", {"network", "region", "window_start", "window_end", "z_mean",
                                                  "z_stderr", "rho_mean", "rho_stderr", "frames", "n_mean"});
   const auto nreg = static_cast<std::size_t>(regions_->size());
   struct Row {

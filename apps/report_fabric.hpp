@@ -17,14 +17,14 @@
 #include <optional>
 #include <vector>
 
-#include "apps/report_csv.hpp"
+#include "sim/io/csv_writer.hpp"
 #include "graph/cavity.hpp"
 #include "graph/chain_length.hpp"
 #include "graph/contact_graph.hpp"
 #include "graph/fabric.hpp"
 #include "graph/regions.hpp"
 #include "graph/time_window.hpp"
-#include "sim/event_sink.hpp"
+#include "sim/model/event_sink.hpp"
 
 namespace chainscope::apps {
 
@@ -69,7 +69,7 @@ class FabricReport final : public sim::EventSink {
   graph::RegionAssignment assignment_;
   graph::FabricCalculator calculator_;
   std::vector<graph::Fabric> fabrics_;
-  CsvWriter fabric_csv_, length_csv_, cavity_csv_;
+  sim::CsvWriter fabric_csv_, length_csv_, cavity_csv_;
 
   // Per analysed frame, for the averages and figures.
   std::vector<double> times_, intruder_x_;

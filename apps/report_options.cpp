@@ -8,7 +8,7 @@
 #include <system_error>
 
 #include "apps/output_file_check.hpp"
-#include "sim/errors.hpp"
+#include "sim/model/errors.hpp"
 
 namespace chainscope::apps {
 

@@ -12,10 +12,10 @@
 #include <sstream>
 #include <vector>
 
-#include "apps/csv_table.hpp"
-#include "sim/errors.hpp"
-#include "sim/whole_file.hpp"
-#include "sim/xml_escape.hpp"
+#include "sim/io/csv_table.hpp"
+#include "sim/model/errors.hpp"
+#include "sim/io/whole_file.hpp"
+#include "sim/io/xml_escape.hpp"
 
 namespace chainscope::apps {
 
@@ -64,10 +64,10 @@ std::string links(const fs::path& folder, std::string_view sub, const std::vecto
   return s + "</p>\n";
 }
 
-// A report's CSV file, read back (apps/csv_table.hpp), by row number and column name.
+// A report's CSV file, read back (sim/io/csv_table.hpp), by row number and column name.
 class Csv {
  public:
-  explicit Csv(fs::path path) : path_(std::move(path)), table_(read_csv_table(path_)) {}
+  explicit Csv(fs::path path) : path_(std::move(path)), table_(sim::read_csv_table(path_)) {}
   std::size_t rows() const { return table_.rows.size(); }
   std::string text(std::size_t row, const std::string& column) const {
     const auto it = table_.rows[row].find(column);
@@ -75,12 +75,12 @@ class Csv {
   }
   // NaN for an empty field; InputError naming the file for one that is not a number.
   double number(std::size_t row, const std::string& column) const {
-    return csv_number(table_.rows[row], column, path_, row + 2);
+    return sim::csv_number(table_.rows[row], column, path_, row + 2);
   }
 
  private:
   fs::path path_;
-  CsvTable table_;
+  sim::CsvTable table_;
 };
 
 struct Table {
@@ -111,7 +111,7 @@ std::string section(std::string_view id, std::string_view title, const std::stri
 }
 
 std::string scene_section(const ReportPageInput& in) {
-  const sim::Scene& s = in.info.scene;
+  const sim::Scene& s = in.scene;
   const auto vec = [](const Eigen::Vector2d& v) { return fmt::format("({:.4g}, {:.4g}) m", v.x(), v.y()); };
   std::string body =
       key_values({{"cell", fmt::format("{:.4g} &times; {:.4g} m", s.cell.width, s.cell.height)},

@@ -9,13 +9,15 @@
 #include <optional>
 #include <string>
 
-#include "sim/frame.hpp"
+#include "sim/model/run_info.hpp"
+#include "sim/scene/scene.hpp"
 
 namespace chainscope::apps {
 
 struct ReportPageInput {
   std::filesystem::path run_file;
   sim::RunInfo info;
+  sim::Scene scene;  // parsed from info.scene_toml
   bool complete = true;
   std::size_t frames = 0;
   double first_time = 0.0, last_time = 0.0;  // s, of the frames

@@ -5,8 +5,8 @@
 #include <cstddef>
 #include <string_view>
 
-#include "sim/event_sink.hpp"
-#include "sim/run_reader.hpp"
+#include "sim/model/event_sink.hpp"
+#include "sim/io/run_reader.hpp"
 
 namespace chainscope::apps {
 

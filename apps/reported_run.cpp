@@ -6,9 +6,9 @@
 #include "apps/resumable_run.hpp"
 #include "apps/run_checkpoints.hpp"
 #include "apps/run_writer_options.hpp"
-#include "sim/errors.hpp"
-#include "sim/run_reader.hpp"
-#include "sim/run_writer.hpp"
+#include "sim/model/errors.hpp"
+#include "sim/io/run_reader.hpp"
+#include "sim/io/run_writer.hpp"
 
 namespace chainscope::apps {
 

@@ -7,7 +7,7 @@
 #pragma once
 #include <filesystem>
 
-#include "sim/scene.hpp"
+#include "sim/scene/scene.hpp"
 #include "sim/simulation.hpp"
 
 namespace chainscope::apps {

@@ -2,7 +2,7 @@
 
 #include <fmt/core.h>
 
-#include "sim/errors.hpp"
+#include "sim/model/errors.hpp"
 
 namespace chainscope::apps {
 
@@ -40,7 +40,7 @@ ResumableRun::ResumableRun(const std::filesystem::path& part)
     throw sim::InputError(fmt::format("--resume {}: no checkpoint beside it ({}): the run ended before its first one, "
                                       "output.checkpoint_interval = {} s of wall time after it began; delete {} and "
                                       "rerun the scene",
-                                      name, state.string(), info.scene.output.checkpoint_interval, name));
+                                      name, state.string(), source_.scene().output.checkpoint_interval, name));
   state_ = std::make_unique<sim::RunStateFile>(state);
   const sim::RunCheckpoint& c = state_->checkpoint();
   if (info.run_id.empty() || c.run_id != info.run_id || c.scene_toml != info.scene_toml)

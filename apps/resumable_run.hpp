@@ -6,9 +6,9 @@
 #include <filesystem>
 #include <memory>
 
-#include "sim/run_reader.hpp"
+#include "sim/io/run_reader.hpp"
 #include "sim/run_state.hpp"
-#include "sim/run_writer.hpp"
+#include "sim/io/run_writer.hpp"
 #include "sim/simulation.hpp"
 
 namespace chainscope::apps {
@@ -21,7 +21,7 @@ class ResumableRun {
   explicit ResumableRun(const std::filesystem::path& part);
 
   // The run's scene as stored in the `.part` (grains.file cleared: the grains are in the state).
-  const sim::Scene& scene() const { return source_.info().scene; }
+  const sim::Scene& scene() const { return source_.scene(); }
   const std::filesystem::path& run_file() const { return run_file_; }
   const sim::RunCheckpoint& checkpoint() const { return state_->checkpoint(); }
   // The last step done at the checkpoint.

@@ -4,7 +4,7 @@
 
 #include <functional>
 
-#include "sim/errors.hpp"
+#include "sim/model/errors.hpp"
 #include "sim/run_state.hpp"
 
 namespace chainscope::apps {

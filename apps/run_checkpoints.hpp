@@ -5,7 +5,7 @@
 #pragma once
 #include <filesystem>
 
-#include "sim/run_writer.hpp"
+#include "sim/io/run_writer.hpp"
 #include "sim/simulation.hpp"
 
 namespace chainscope::apps {

@@ -2,7 +2,7 @@
 
 #include <fmt/core.h>
 
-#include "sim/errors.hpp"
+#include "sim/model/errors.hpp"
 
 namespace chainscope::apps {
 

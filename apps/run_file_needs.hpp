@@ -4,7 +4,7 @@
 #pragma once
 #include <string_view>
 
-#include "sim/run_reader.hpp"
+#include "sim/io/run_reader.hpp"
 
 namespace chainscope::apps {
 

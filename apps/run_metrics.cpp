@@ -4,10 +4,10 @@
 #include <string>
 #include <vector>
 
-#include "apps/csv_table.hpp"
+#include "sim/io/csv_table.hpp"
 #include "graph/block_average.hpp"
 #include "graph/network.hpp"
-#include "sim/errors.hpp"
+#include "sim/model/errors.hpp"
 
 namespace chainscope::apps {
 
@@ -16,18 +16,18 @@ namespace {
 namespace fs = std::filesystem;
 
 // A report of a run that was just made; a missing one is a failure of the run, not input.
-CsvTable report_table(const fs::path& path) {
+sim::CsvTable report_table(const fs::path& path) {
   if (!fs::exists(path)) throw sim::RuntimeFailure("the report " + path.string() + " is missing");
-  return read_csv_table(path);
+  return sim::read_csv_table(path);
 }
 
 // The block average of `column` over the rows of `path` with time in [t0, t1].
 Measured window_average(const fs::path& path, const std::string& column, double t0, double t1) {
-  const CsvTable t = report_table(path);
+  const sim::CsvTable t = report_table(path);
   std::vector<double> v;
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
-    const double time = csv_number(t.rows[r], "time", path, r + 2);
-    if (time >= t0 && time <= t1) v.push_back(csv_number(t.rows[r], column, path, r + 2));
+    const double time = sim::csv_number(t.rows[r], "time", path, r + 2);
+    if (time >= t0 && time <= t1) v.push_back(sim::csv_number(t.rows[r], column, path, r + 2));
   }
   const graph::BlockAverage a = graph::block_average(v);
   return {a.mean, a.std_error};
@@ -38,11 +38,11 @@ Measured window_average(const fs::path& path, const std::string& column, double 
 RunMetrics read_run_metrics(const fs::path& dir) {
   RunMetrics m;
   const fs::path drag = dir / "drag" / "drag_summary.csv";
-  const CsvTable d = report_table(drag);
-  if (!d.rows.empty()) m.drag = {csv_number(d.rows[0], "mean", drag, 2), csv_number(d.rows[0], "stderr", drag, 2)};
+  const sim::CsvTable d = report_table(drag);
+  if (!d.rows.empty()) m.drag = {sim::csv_number(d.rows[0], "mean", drag, 2), sim::csv_number(d.rows[0], "stderr", drag, 2)};
 
   const fs::path fabric = dir / "fabric" / "fabric_summary.csv";
-  const CsvTable f = report_table(fabric);
+  const sim::CsvTable f = report_table(fabric);
   double t0 = std::nan(""), t1 = std::nan("");
   for (std::size_t r = 0; r < f.rows.size(); ++r) {
     const auto& row = f.rows[r];
@@ -50,11 +50,11 @@ RunMetrics read_run_metrics(const fs::path& dir) {
     for (const graph::Network net : graph::kNetworks) {
       if (row.at("network") != graph::network_name(net)) continue;
       const auto k = static_cast<std::size_t>(net);
-      m.z[k] = {csv_number(row, "z_mean", fabric, r + 2), csv_number(row, "z_stderr", fabric, r + 2)};
-      m.rho[k] = {csv_number(row, "rho_mean", fabric, r + 2), csv_number(row, "rho_stderr", fabric, r + 2)};
+      m.z[k] = {sim::csv_number(row, "z_mean", fabric, r + 2), sim::csv_number(row, "z_stderr", fabric, r + 2)};
+      m.rho[k] = {sim::csv_number(row, "rho_mean", fabric, r + 2), sim::csv_number(row, "rho_stderr", fabric, r + 2)};
     }
-    t0 = csv_number(row, "window_start", fabric, r + 2);
-    t1 = csv_number(row, "window_end", fabric, r + 2);
+    t0 = sim::csv_number(row, "window_start", fabric, r + 2);
+    t1 = sim::csv_number(row, "window_end", fabric, r + 2);
   }
   m.length = window_average(dir / "fabric" / "chain_length.csv", "length_over_dg", t0, t1);
   m.cavity = window_average(dir / "fabric" / "cavity.csv", "area", t0, t1);

@@ -1,7 +1,7 @@
 // What is worth a warning before a prepared run steps (docs/cli.md, section 2), for
 // `simulate` and each run of `sweep`: on stderr; the run goes on.
 #pragma once
-#include "sim/scene.hpp"
+#include "sim/scene/scene.hpp"
 #include "sim/simulation.hpp"
 
 namespace chainscope::apps {

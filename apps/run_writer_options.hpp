@@ -2,8 +2,8 @@
 // output switches, and /contacts/network by the analyses' default rule (graph/network.hpp:
 // f_n above the frame's mean f_n is bearing).
 #pragma once
-#include "sim/run_writer.hpp"
-#include "sim/scene.hpp"
+#include "sim/io/run_writer.hpp"
+#include "sim/scene/scene.hpp"
 
 namespace chainscope::apps {
 

@@ -10,9 +10,9 @@
 
 #include "apps/commands.hpp"
 #include "demo_scene.hpp"
-#include "sim/errors.hpp"
-#include "sim/scene_key_table.hpp"
-#include "sim/scene_loader.hpp"
+#include "sim/model/errors.hpp"
+#include "sim/scene/scene_key_table.hpp"
+#include "sim/scene/scene_loader.hpp"
 #include "sim/simulation.hpp"
 
 namespace chainscope::apps {

@@ -20,11 +20,11 @@
 #include "apps/progress_line.hpp"
 #include "apps/run_writer_options.hpp"
 #include "apps/stop_on_signals.hpp"
-#include "sim/errors.hpp"
-#include "sim/run_writer.hpp"
-#include "sim/scene_loader.hpp"
+#include "sim/model/errors.hpp"
+#include "sim/io/run_writer.hpp"
+#include "sim/scene/scene_loader.hpp"
 #include "sim/simulation.hpp"
-#include "sim/xdmf_writer.hpp"
+#include "sim/io/xdmf_writer.hpp"
 
 namespace chainscope::apps {
 

@@ -13,7 +13,7 @@
 #include "apps/sweep_run.hpp"
 #include "apps/sweep_summary.hpp"
 #include "apps/work_queue.hpp"
-#include "sim/errors.hpp"
+#include "sim/model/errors.hpp"
 
 namespace chainscope::apps {
 

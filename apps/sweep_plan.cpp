@@ -8,9 +8,9 @@
 #include <numeric>
 #include <sstream>
 
-#include "sim/errors.hpp"
+#include "sim/model/errors.hpp"
 #include "sim/packing.hpp"
-#include "sim/scene_loader.hpp"
+#include "sim/scene/scene_loader.hpp"
 #include "sim/time_step.hpp"
 
 namespace chainscope::apps {

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/scene.hpp"
+#include "sim/scene/scene.hpp"
 
 namespace chainscope::apps {
 

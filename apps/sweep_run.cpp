@@ -7,15 +7,15 @@
 #include <cstdio>
 #include <optional>
 
-#include "apps/csv_table.hpp"
-#include "apps/report_csv.hpp"
+#include "sim/io/csv_table.hpp"
+#include "sim/io/csv_writer.hpp"
 #include "apps/reported_run.hpp"
 #include "apps/run_warnings.hpp"
-#include "sim/errors.hpp"
+#include "sim/model/errors.hpp"
 #include "sim/run_state.hpp"
-#include "sim/scene_loader.hpp"
+#include "sim/scene/scene_loader.hpp"
 #include "sim/simulation.hpp"
-#include "sim/whole_file.hpp"
+#include "sim/io/whole_file.hpp"
 
 namespace chainscope::apps {
 
@@ -94,7 +94,7 @@ std::string run_sweep_run(const SweepPlan& plan, const SweepRun& run, const fs::
     const RunMetrics m = read_run_metrics(dir);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     {
-      CsvWriter w(dir / "metrics.csv.part", {"observable", "value", "stderr"});
+      sim::CsvWriter w(dir / "metrics.csv.part", {"observable", "value", "stderr"});
       for (const auto& [name, v] : named_metrics(m)) w.row(name, v.value, v.stderr_);
       w.row("wall_seconds", seconds, "");
       w.row("grains", summary.grains, "");
@@ -116,13 +116,13 @@ std::string run_sweep_run(const SweepPlan& plan, const SweepRun& run, const fs::
 
 std::vector<std::pair<std::string, Measured>> read_metrics_file(const fs::path& folder) {
   const fs::path path = folder / kMetrics;
-  const CsvTable t = read_csv_table(path);
+  const sim::CsvTable t = sim::read_csv_table(path);
   std::vector<std::pair<std::string, Measured>> named = named_metrics(RunMetrics{});
   for (auto& [name, v] : named) {
     std::size_t r = 0;
     while (r < t.rows.size() && t.rows[r].at("observable") != name) ++r;
     if (r == t.rows.size()) throw sim::InputError(fmt::format("{}: no row for {}", path.string(), name));
-    v = {csv_number(t.rows[r], "value", path, r + 2), csv_number(t.rows[r], "stderr", path, r + 2)};
+    v = {sim::csv_number(t.rows[r], "value", path, r + 2), sim::csv_number(t.rows[r], "stderr", path, r + 2)};
   }
   return named;
 }

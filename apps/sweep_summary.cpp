@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "apps/report_csv.hpp"
+#include "sim/io/csv_writer.hpp"
 #include "apps/sweep_run.hpp"
 
 namespace chainscope::apps {
@@ -33,7 +33,7 @@ fs::path write_sweep_summary(const SweepPlan& plan, const fs::path& root) {
     columns.push_back(n + "_stderr");
   }
   const fs::path path = root / "summary.csv";
-  CsvWriter w(path, columns);
+  sim::CsvWriter w(path, columns);
   fmt::print("{:<44} {:>5} {:>24} {:>20} {:>20}\n", "case", "seeds", "<F_D> (N)", "ROI Z", "ROI rho");
   for (std::size_t c = 0; c < plan.cases.size(); ++c) {
     const SweepCase& sc = plan.cases[c];

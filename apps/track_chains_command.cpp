@@ -13,8 +13,8 @@
 #include "apps/report_options.hpp"
 #include "apps/report_replay.hpp"
 #include "apps/run_file_needs.hpp"
-#include "sim/errors.hpp"
-#include "sim/run_reader.hpp"
+#include "sim/model/errors.hpp"
+#include "sim/io/run_reader.hpp"
 
 namespace chainscope::apps {
 

@@ -21,7 +21,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/grain_file.hpp"
+#include "sim/io/grain_file.hpp"
 #include "sim/packing.hpp"
 #include "sim/simulation.hpp"
 #include "sim/world.hpp"

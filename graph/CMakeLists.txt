@@ -1,13 +1,5 @@
-# graph/: per-frame contact graph and its analyses. Uses sim/ frame types only.
+# graph/: per-frame contact graph and its analyses. Links the shared data model
+# (sim/model/) only, not the simulator.
 file(GLOB GRAPH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-if(GRAPH_SOURCES)
-  add_library(chainscope_graph STATIC ${GRAPH_SOURCES})
-else()
-  add_library(chainscope_graph INTERFACE)
-endif()
-get_target_property(_graph_type chainscope_graph TYPE)
-if(_graph_type STREQUAL "INTERFACE_LIBRARY")
-  target_link_libraries(chainscope_graph INTERFACE chainscope_sim Boost::boost Eigen3::Eigen)
-else()
-  target_link_libraries(chainscope_graph PUBLIC chainscope_sim Boost::boost Eigen3::Eigen)
-endif()
+add_library(chainscope_graph STATIC ${GRAPH_SOURCES})
+target_link_libraries(chainscope_graph PUBLIC chainscope_model Boost::boost Eigen3::Eigen fmt::fmt)

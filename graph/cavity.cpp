@@ -4,19 +4,18 @@
 #include <cmath>
 #include <numbers>
 
-#include "sim/errors.hpp"
+#include "sim/model/errors.hpp"
 
 namespace chainscope::graph {
 
 CavityFinder::CavityFinder(const sim::RunInfo& info, const CavityOptions& options) : box_(cell_box(info)) {
   if (!(options.spacing >= 0.0)) throw sim::InputError("cavity grid spacing must be >= 0 m");
-  const auto& d = info.scene.grains.diameters;
+  const auto& d = info.geometry.grain_diameters;
   h_ = options.spacing > 0.0 ? options.spacing : 0.5 * std::min(d[0], d[1]);
   if (!(h_ > 0.0)) throw sim::InputError("cavity grid spacing is 0: the scene has no grain diameter");
   nx_ = std::max(1, static_cast<int>(std::ceil((box_.xmax - box_.xmin) / h_ - 1e-9)));
   ny_ = std::max(1, static_cast<int>(std::ceil((box_.ymax - box_.ymin) / h_ - 1e-9)));
-  const auto& s = info.scene.intruder;
-  const Eigen::Vector2d m = s.end - s.start;
+  const Eigen::Vector2d m = info.geometry.intruder_end - info.geometry.intruder_start;
   if (m.norm() > 0.0) {
     ux_ = m.x() / m.norm();
     uy_ = m.y() / m.norm();

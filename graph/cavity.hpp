@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "graph/regions.hpp"
-#include "sim/frame.hpp"
+#include "sim/model/run_info.hpp"
 
 namespace chainscope::graph {
 

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "sim/errors.hpp"
+#include "sim/model/errors.hpp"
 
 namespace chainscope::graph {
 

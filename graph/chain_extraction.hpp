@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "graph/contact_graph.hpp"
-#include "sim/frame.hpp"
+#include "sim/model/frame.hpp"
 
 namespace chainscope::graph {
 

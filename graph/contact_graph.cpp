@@ -2,7 +2,7 @@
 
 #include <boost/graph/connected_components.hpp>
 
-#include "sim/errors.hpp"
+#include "sim/model/errors.hpp"
 
 namespace chainscope::graph {
 

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "graph/network.hpp"
-#include "sim/frame.hpp"
+#include "sim/model/run_info.hpp"
 
 namespace chainscope::graph {
 

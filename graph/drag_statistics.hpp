@@ -5,12 +5,13 @@
 // intruder's floor friction mu_iw m_int g is not part of F_D; it is carried along so a user
 // can add it.
 #pragma once
+#include <cmath>
 #include <cstddef>
 #include <limits>
 #include <span>
 
 #include "graph/time_window.hpp"
-#include "sim/frame.hpp"
+#include "sim/model/frame.hpp"
 
 namespace chainscope::graph {
 

@@ -11,7 +11,7 @@
 #include <string_view>
 #include <vector>
 
-#include "sim/frame.hpp"
+#include "sim/model/frame.hpp"
 
 namespace chainscope::graph {
 

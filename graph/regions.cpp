@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sim/errors.hpp"
+#include "sim/model/errors.hpp"
 
 namespace chainscope::graph {
 
@@ -72,7 +72,7 @@ int Regions::grid_region(double x, double y) const { return row(y) * columns_ + 
 Box cell_box(const sim::RunInfo& info) {
   const auto& w = info.walls;
   if (w.xmax > w.xmin && w.ymax > w.ymin) return {w.xmin, w.xmax, w.ymin, w.ymax};
-  const double hx = 0.5 * info.scene.cell.width, hy = 0.5 * info.scene.cell.height;
+  const double hx = 0.5 * info.geometry.cell_width, hy = 0.5 * info.geometry.cell_height;
   return {-hx, hx, -hy, hy};
 }
 

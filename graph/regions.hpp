@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/frame.hpp"
+#include "sim/model/run_info.hpp"
 
 namespace chainscope::graph {
 

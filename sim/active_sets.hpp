@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "sim/frame.hpp"
+#include "sim/model/frame.hpp"
 #include "sim/grain_store.hpp"
 #include "sim/neighbour_list.hpp"
 

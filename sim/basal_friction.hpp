@@ -5,7 +5,7 @@
 #pragma once
 #include <cmath>
 
-#include "sim/scene.hpp"
+#include "sim/scene/scene.hpp"
 
 namespace chainscope::sim {
 

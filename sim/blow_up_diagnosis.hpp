@@ -11,7 +11,7 @@
 #pragma once
 #include <string>
 
-#include "sim/scene.hpp"
+#include "sim/scene/scene.hpp"
 #include "sim/world.hpp"
 
 namespace chainscope::sim {

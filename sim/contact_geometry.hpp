@@ -6,7 +6,7 @@
 #include <cmath>
 #include <cstdint>
 
-#include "sim/frame.hpp"
+#include "sim/model/frame.hpp"
 #include "sim/neighbour_list.hpp"
 
 namespace chainscope::sim {

@@ -12,7 +12,7 @@
 #pragma once
 #include <cmath>
 
-#include "sim/material.hpp"
+#include "sim/scene/material.hpp"
 
 namespace chainscope::sim {
 

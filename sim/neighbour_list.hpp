@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "sim/contact_law.hpp"
-#include "sim/frame.hpp"
+#include "sim/model/frame.hpp"
 #include "sim/grain_store.hpp"
 #include "sim/parallel/hot_array.hpp"
 

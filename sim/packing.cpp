@@ -8,7 +8,7 @@
 #include <random>
 
 #include "sim/cell_grid.hpp"
-#include "sim/errors.hpp"
+#include "sim/model/errors.hpp"
 
 namespace chainscope::sim {
 

@@ -7,8 +7,8 @@
 #include <functional>
 #include <vector>
 
-#include "sim/grain_file.hpp"
-#include "sim/scene.hpp"
+#include "sim/io/grain_file.hpp"
+#include "sim/scene/scene.hpp"
 
 namespace chainscope::sim {
 

@@ -11,8 +11,8 @@
 #include <system_error>
 #include <type_traits>
 
-#include "sim/errors.hpp"
-#include "sim/hdf5_handle.hpp"
+#include "sim/model/errors.hpp"
+#include "sim/io/hdf5_handle.hpp"
 
 namespace chainscope::sim {
 namespace {

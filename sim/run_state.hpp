@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "sim/grain_file.hpp"
+#include "sim/io/grain_file.hpp"
 #include "sim/run_progress.hpp"
-#include "sim/run_writer.hpp"
+#include "sim/io/run_writer.hpp"
 #include "sim/world.hpp"
 
 namespace chainscope::sim {

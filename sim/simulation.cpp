@@ -11,7 +11,8 @@
 #include <random>
 
 #include "sim/blow_up_diagnosis.hpp"
-#include "sim/errors.hpp"
+#include "sim/model/errors.hpp"
+#include "sim/scene/run_geometry.hpp"
 #include "sim/start_state.hpp"
 #include "sim/step_count.hpp"
 #include "sim/time_step.hpp"
@@ -153,7 +154,7 @@ PrepareSummary Simulation::prepare(const ProgressFn& progress) {
 }
 
 void Simulation::fill_info(const std::string& created, const std::string& run_id) {
-  info_.scene = scene_;
+  info_.geometry = run_geometry(scene_);
   info_.scene_toml = scene_toml_;
   info_.bodies = world_->bodies();
   info_.walls = world_->walls();

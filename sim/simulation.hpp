@@ -10,7 +10,7 @@
 #include <string>
 #include <string_view>
 
-#include "sim/event_sink.hpp"
+#include "sim/model/event_sink.hpp"
 #include "sim/packing.hpp"
 #include "sim/run_progress.hpp"
 #include "sim/stop_request.hpp"

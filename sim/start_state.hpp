@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "sim/grain_file.hpp"
-#include "sim/scene.hpp"
+#include "sim/io/grain_file.hpp"
+#include "sim/scene/scene.hpp"
 
 namespace chainscope::sim {
 

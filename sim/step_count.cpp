@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sim/errors.hpp"
+#include "sim/model/errors.hpp"
 
 namespace chainscope::sim {
 

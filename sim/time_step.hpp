@@ -6,8 +6,8 @@
 #include <cmath>
 #include <optional>
 
-#include "sim/material.hpp"
-#include "sim/scene.hpp"
+#include "sim/scene/material.hpp"
+#include "sim/scene/scene.hpp"
 
 namespace chainscope::sim {
 

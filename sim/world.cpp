@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "sim/contact_geometry.hpp"
-#include "sim/errors.hpp"
+#include "sim/model/errors.hpp"
 #include "sim/stage_neighbours.hpp"
 #include "sim/step_count.hpp"
 #include "sim/step_runner.hpp"

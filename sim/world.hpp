@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "sim/frame.hpp"
-#include "sim/grain_file.hpp"
-#include "sim/scene.hpp"
+#include "sim/model/frame.hpp"
+#include "sim/io/grain_file.hpp"
+#include "sim/scene/scene.hpp"
 #include "sim/world_state.hpp"
 
 namespace chainscope::sim {

@@ -14,12 +14,12 @@
 #include "sim/basal_friction.hpp"
 #include "sim/contact_lanes.hpp"
 #include "sim/contact_law.hpp"
-#include "sim/frame.hpp"
+#include "sim/model/frame.hpp"
 #include "sim/grain_store.hpp"
-#include "sim/intruder_path.hpp"
+#include "sim/scene/intruder_path.hpp"
 #include "sim/neighbour_list.hpp"
 #include "sim/parallel/work_split.hpp"
-#include "sim/scene.hpp"
+#include "sim/scene/scene.hpp"
 
 namespace chainscope::sim {
 

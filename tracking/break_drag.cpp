@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include "sim/errors.hpp"
+#include "sim/model/errors.hpp"
 
 namespace chainscope::tracking {
 
@@ -20,7 +20,7 @@ BreakDragCollector::BreakDragCollector(BreakDragOptions options) : options_(opti
 
 void BreakDragCollector::on_start(const sim::RunInfo& info) {
   motion_.reset(info);
-  d_g_ = info.scene.mean_grain_diameter();
+  d_g_ = info.geometry.mean_grain_diameter;
   window_ = options_.window;
   fixed_ = false;
   recent_.clear();

@@ -7,7 +7,7 @@
 #include <deque>
 #include <vector>
 
-#include "sim/frame.hpp"
+#include "sim/model/run_info.hpp"
 #include "tracking/chain_events.hpp"
 #include "tracking/intruder_motion.hpp"
 

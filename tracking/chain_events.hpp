@@ -13,8 +13,8 @@
 
 #include "graph/chain_extraction.hpp"
 #include "graph/contact_graph.hpp"
-#include "sim/event_sink.hpp"
-#include "sim/frame.hpp"
+#include "sim/model/event_sink.hpp"
+#include "sim/model/frame.hpp"
 
 namespace chainscope::tracking {
 
@@ -23,7 +23,7 @@ enum class ChainOrientation : std::uint8_t { kParallel, kTransverse };
 std::string_view to_string(ChainOrientation o);
 
 // Unit direction of the intruder's motion, start -> end (+x if they coincide).
-Eigen::Vector2d motion_direction(const sim::Scene& scene);
+Eigen::Vector2d motion_direction(const sim::RunGeometry& geometry);
 
 struct ChainRecord {
   std::uint64_t id = 0;                // 1, 2, ... in order of formation (reported chains only)

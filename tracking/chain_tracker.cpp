@@ -6,7 +6,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "sim/errors.hpp"
+#include "sim/model/errors.hpp"
 
 namespace chainscope::tracking {
 
@@ -25,7 +25,7 @@ void ChainTracker::on_start(const sim::RunInfo& info) {
   intruder_ = info.bodies.intruder_index();
   bodies_ = info.bodies;
   motion_.reset(info);
-  d_g_ = info.scene.mean_grain_diameter();
+  d_g_ = info.geometry.mean_grain_diameter;
   alive_.clear();
   next_id_ = 1;
   stats_ = {};

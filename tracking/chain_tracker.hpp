@@ -23,7 +23,7 @@
 #include "graph/chain_extraction.hpp"
 #include "graph/contact_graph.hpp"
 #include "graph/network.hpp"
-#include "sim/event_sink.hpp"
+#include "sim/model/event_sink.hpp"
 #include "tracking/chain_events.hpp"
 #include "tracking/intruder_motion.hpp"
 

@@ -7,7 +7,7 @@
 namespace chainscope::tracking {
 
 void IntruderMotion::reset(const sim::RunInfo& info) {
-  direction_ = motion_direction(info.scene);
+  direction_ = motion_direction(info.geometry);
   mean_speed_ = 0.0;
   moving_frames_ = 0;
 }

@@ -7,7 +7,7 @@
 #pragma once
 #include <Eigen/Core>
 
-#include "sim/frame.hpp"
+#include "sim/model/run_info.hpp"
 
 namespace chainscope::tracking {
 

@@ -13,7 +13,7 @@
 #include <optional>
 #include <thread>
 
-#include "sim/errors.hpp"
+#include "sim/model/errors.hpp"
 
 namespace chainscope::apps {
 

@@ -9,8 +9,8 @@
 #include <fstream>
 
 #include "apps/bench_suite.hpp"
-#include "apps/csv_table.hpp"
-#include "sim/errors.hpp"
+#include "sim/io/csv_table.hpp"
+#include "sim/model/errors.hpp"
 
 using namespace chainscope;
 
@@ -172,7 +172,7 @@ TEST(BenchEnsemble, RunTableIsReadBackWithQuotedNames) {
     std::ofstream f(path);
     f << "a,b\n1,\"open\n";
   }
-  EXPECT_THROW(apps::read_csv_table(path), sim::InputError);  // unterminated quote
+  EXPECT_THROW(sim::read_csv_table(path), sim::InputError);  // unterminated quote
   std::filesystem::remove_all(dir);
 }
 
@@ -184,15 +184,15 @@ TEST(CsvTable, QuotedFieldsHoldCommasQuotesAndLineBreaks) {
     std::ofstream f(path, std::ios::binary);
     f << "a,b,c\r\n1,\"x, \"\"y\"\"\nz\",\r\n\n4,5\n";
   }
-  const apps::CsvTable t = apps::read_csv_table(path);
+  const sim::CsvTable t = sim::read_csv_table(path);
   EXPECT_EQ(t.columns, (std::vector<std::string>{"a", "b", "c"}));
   ASSERT_EQ(t.rows.size(), 2u);
   EXPECT_EQ(t.rows[0].at("b"), "x, \"y\"\nz");
   EXPECT_EQ(t.rows[0].at("c"), "");
   EXPECT_EQ(t.rows[1].at("b"), "5");
   EXPECT_EQ(t.rows[1].count("c"), 0u);
-  EXPECT_EQ(apps::csv_number(t.rows[1], "a", path, 3), 4.0);
-  EXPECT_TRUE(std::isnan(apps::csv_number(t.rows[0], "c", path, 2)));
-  EXPECT_THROW(apps::csv_number(t.rows[0], "b", path, 2), sim::InputError);
+  EXPECT_EQ(sim::csv_number(t.rows[1], "a", path, 3), 4.0);
+  EXPECT_TRUE(std::isnan(sim::csv_number(t.rows[0], "c", path, 2)));
+  EXPECT_THROW(sim::csv_number(t.rows[0], "b", path, 2), sim::InputError);
   std::filesystem::remove_all(dir);
 }

@@ -14,8 +14,8 @@
 #include "common/run_chainscope.hpp"
 #include "common/slurp.hpp"
 #include "demo_scene.hpp"
-#include "sim/run_writer.hpp"
-#include "sim/scene_loader.hpp"
+#include "sim/io/run_writer.hpp"
+#include "sim/scene/scene_loader.hpp"
 #include "sim/simulation.hpp"
 
 namespace chainscope {

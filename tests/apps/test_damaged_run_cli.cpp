@@ -7,7 +7,7 @@
 
 #include "common/cli_run.hpp"
 #include "common/tiny_run.hpp"
-#include "sim/run_writer.hpp"
+#include "sim/io/run_writer.hpp"
 
 namespace {
 

@@ -1,5 +1,5 @@
 // A full disk stops a run with exit code 2 and one clear message, no HDF5 dump and no
-// crash, and its `.part` stays readable to its last complete frame (sim/disk_reserve.hpp,
+// crash, and its `.part` stays readable to its last complete frame (sim/io/disk_reserve.hpp,
 // docs/run_file.md "Crash safety"). A real full disk needs a small tmpfs, which only root
 // may mount (the tests say so and skip otherwise); a file size limit (RLIMIT_FSIZE) makes
 // writes fail the same way anywhere.
@@ -13,7 +13,7 @@
 
 #include "common/child_process.hpp"
 #include "common/cli_run.hpp"
-#include "sim/run_reader.hpp"
+#include "sim/io/run_reader.hpp"
 
 #if __has_include(<hdf5.h>)
 #include <hdf5.h>

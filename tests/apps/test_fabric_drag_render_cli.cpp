@@ -11,7 +11,7 @@
 
 #include "common/run_chainscope.hpp"
 #include "common/frame_builder.hpp"
-#include "sim/run_writer.hpp"
+#include "sim/io/run_writer.hpp"
 
 namespace chainscope::apps {
 namespace {

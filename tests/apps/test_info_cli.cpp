@@ -8,7 +8,7 @@
 #include <string>
 
 #include "common/run_chainscope.hpp"
-#include "sim/run_writer.hpp"
+#include "sim/io/run_writer.hpp"
 
 namespace {
 

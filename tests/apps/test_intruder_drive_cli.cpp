@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "common/cli_run.hpp"
-#include "sim/run_reader.hpp"
+#include "sim/io/run_reader.hpp"
 
 namespace {
 
@@ -19,7 +19,7 @@ TEST_F(IntruderDriveCli, SpringRunStoresTheSpringForceOfEveryFrame) {
   const auto r = run("simulate " + scene + " -o " + path("run.h5") + " --threads 1");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const chainscope::sim::RunReader reader(dir_ / "run.h5");
-  const auto& in = reader.info().scene.intruder;
+  const auto& in = reader.scene().intruder;
   ASSERT_EQ(in.drive, chainscope::sim::IntruderDrive::kSpring);
   std::size_t moving = 0;
   for (std::size_t f = 0; f < reader.frame_count(); ++f) {

@@ -5,17 +5,17 @@
 
 #include <fmt/core.h>
 
-#include "apps/csv_table.hpp"
+#include "sim/io/csv_table.hpp"
 #include "common/tool_test.hpp"
 
 namespace {
 
 using namespace chainscope::testing;
-using chainscope::apps::CsvRow;
-using chainscope::apps::read_csv_table;
+using chainscope::sim::CsvRow;
+using chainscope::sim::read_csv_table;
 
 double number(const CsvRow& row, const std::string& column) {
-  return chainscope::apps::csv_number(row, column, "a report CSV", 0);
+  return chainscope::sim::csv_number(row, column, "a report CSV", 0);
 }
 
 class Report : public ToolTest {

@@ -1,4 +1,4 @@
-// CsvWriter: numbers in shortest round-trip form, text fields quoted when they must be.
+// sim::CsvWriter: numbers in shortest round-trip form, text fields quoted when they must be.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -6,12 +6,12 @@
 #include <sstream>
 #include <string>
 
-#include "apps/report_csv.hpp"
+#include "sim/io/csv_writer.hpp"
 
 TEST(CsvWriter, QuotesTextWithCommasQuotesOrLineBreaks) {
   const auto path = std::filesystem::temp_directory_path() / "chainscope_test_report_csv.csv";
   {
-    chainscope::apps::CsvWriter w(path, {"name", "value", "note"});
+    chainscope::sim::CsvWriter w(path, {"name", "value", "note"});
     w.row(std::string("reference, seed 1"), 0.1, "plain");
     w.row("say \"hi\"", 2, std::string("two\nlines"));
   }

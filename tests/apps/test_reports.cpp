@@ -14,7 +14,7 @@
 #include "apps/report_fabric.hpp"
 #include "apps/report_options.hpp"
 #include "common/frame_builder.hpp"
-#include "sim/errors.hpp"
+#include "sim/model/errors.hpp"
 
 namespace chainscope::apps {
 namespace {

@@ -11,9 +11,9 @@
 #include "apps/report_fabric.hpp"
 #include "common/slurp.hpp"
 #include "demo_scene.hpp"
-#include "sim/run_reader.hpp"
-#include "sim/run_writer.hpp"
-#include "sim/scene_loader.hpp"
+#include "sim/io/run_reader.hpp"
+#include "sim/io/run_writer.hpp"
+#include "sim/scene/scene_loader.hpp"
 #include "sim/simulation.hpp"
 
 namespace chainscope::apps {

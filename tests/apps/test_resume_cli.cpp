@@ -12,8 +12,8 @@
 #include "common/child_process.hpp"
 #include "common/cli_run.hpp"
 #include "common/run_datasets.hpp"
-#include "sim/errors.hpp"
-#include "sim/run_reader.hpp"
+#include "sim/model/errors.hpp"
+#include "sim/io/run_reader.hpp"
 
 namespace {
 

@@ -7,8 +7,8 @@
 
 #include "common/cli_run.hpp"
 #include "common/tiny_run.hpp"
-#include "sim/run_reader.hpp"
-#include "sim/run_writer.hpp"
+#include "sim/io/run_reader.hpp"
+#include "sim/io/run_writer.hpp"
 
 namespace {
 

@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "common/cli_run.hpp"
-#include "sim/run_reader.hpp"
+#include "sim/io/run_reader.hpp"
 
 namespace {
 

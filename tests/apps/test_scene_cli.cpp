@@ -7,7 +7,7 @@
 #include <string>
 
 #include "common/run_chainscope.hpp"
-#include "sim/scene_loader.hpp"
+#include "sim/scene/scene_loader.hpp"
 
 namespace chainscope::apps {
 namespace {

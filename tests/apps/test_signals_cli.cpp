@@ -7,8 +7,8 @@
 
 #include "common/child_process.hpp"
 #include "common/cli_run.hpp"
-#include "sim/errors.hpp"
-#include "sim/run_reader.hpp"
+#include "sim/model/errors.hpp"
+#include "sim/io/run_reader.hpp"
 
 #if __has_include(<hdf5.h>)
 #include <hdf5.h>

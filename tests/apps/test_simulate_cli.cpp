@@ -13,8 +13,8 @@
 
 #include "common/run_chainscope.hpp"
 #include "common/slurp.hpp"
-#include "sim/errors.hpp"
-#include "sim/run_reader.hpp"
+#include "sim/model/errors.hpp"
+#include "sim/io/run_reader.hpp"
 
 namespace {
 

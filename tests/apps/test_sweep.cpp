@@ -12,19 +12,20 @@
 #include <set>
 #include <thread>
 
-#include "apps/csv_table.hpp"
+#include "sim/io/csv_table.hpp"
 #include "apps/run_metrics.hpp"
 #include "apps/sweep_plan.hpp"
 #include "common/child_process.hpp"
 #include "common/run_datasets.hpp"
 #include "common/tool_test.hpp"
-#include "sim/run_reader.hpp"
-#include "sim/errors.hpp"
+#include "sim/io/run_reader.hpp"
+#include "sim/model/errors.hpp"
 
 namespace {
 
 using namespace chainscope::testing;
 namespace apps = chainscope::apps;
+namespace sim = chainscope::sim;
 
 class Sweep : public ToolTest {
  protected:
@@ -39,7 +40,7 @@ class Sweep : public ToolTest {
   }
 };
 
-double number(const apps::CsvRow& row, const std::string& column) { return apps::csv_number(row, column, "csv", 0); }
+double number(const sim::CsvRow& row, const std::string& column) { return sim::csv_number(row, column, "csv", 0); }
 
 TEST_F(Sweep, PlanIsTheProductOfTheListsTimesTheSeedsLongestFirst) {
   tiny_scene();
@@ -107,7 +108,7 @@ TEST_F(Sweep, SummaryIsTheEnsembleOfTheRunsAndARerunSkipsFinishedRuns) {
   ASSERT_EQ(first.exit_code, 0) << first.err;
   EXPECT_NE(first.out.find("0 finished (skipped), 4 to run on 1 process"), std::string::npos) << first.out;
   const fs::path out = dir_ / "out";
-  const auto summary = apps::read_csv_table(out / "summary.csv").rows;
+  const auto summary = sim::read_csv_table(out / "summary.csv").rows;
   ASSERT_EQ(summary.size(), 2u);
   // Each case's mean and standard error, by hand from the runs' own report files.
   for (const auto& row : summary) {
@@ -116,11 +117,11 @@ TEST_F(Sweep, SummaryIsTheEnsembleOfTheRunsAndARerunSkipsFinishedRuns) {
     std::vector<double> drag, z, breaks;
     for (const char* seed : {"seed-1", "seed-2"}) {
       const fs::path run_dir = out / row.at("case") / seed;
-      drag.push_back(number(apps::read_csv_table(run_dir / "drag" / "drag_summary.csv").rows.at(0), "mean"));
-      for (const auto& f : apps::read_csv_table(run_dir / "fabric" / "fabric_summary.csv").rows)
+      drag.push_back(number(sim::read_csv_table(run_dir / "drag" / "drag_summary.csv").rows.at(0), "mean"));
+      for (const auto& f : sim::read_csv_table(run_dir / "fabric" / "fabric_summary.csv").rows)
         if (f.at("network") == "all" && f.at("region") == "roi") z.push_back(number(f, "z_mean"));
       double b = 0;
-      for (const auto& c : apps::read_csv_table(run_dir / "chains" / "chains.csv").rows) b += c.at("broken_time").empty() ? 0 : 1;
+      for (const auto& c : sim::read_csv_table(run_dir / "chains" / "chains.csv").rows) b += c.at("broken_time").empty() ? 0 : 1;
       breaks.push_back(b);
     }
     ASSERT_EQ(z.size(), 2u);
@@ -262,7 +263,7 @@ TEST_F(Sweep, ThreeMpiRanksShareTheRunsAndGiveTheSameSummary) {
   std::set<std::string> ranks;
   for (const auto& c : {"intruder.speed=0.01", "intruder.speed=0.008"})
     for (const auto& s : {"seed-1", "seed-2"})
-      for (const auto& row : apps::read_csv_table(dir_ / "mpi" / c / s / "metrics.csv").rows)
+      for (const auto& row : sim::read_csv_table(dir_ / "mpi" / c / s / "metrics.csv").rows)
         if (row.at("observable") == "rank") ranks.insert(row.at("value"));
   EXPECT_GE(ranks.size(), 2u);
   for (const auto& c : {"intruder.speed=0.01", "intruder.speed=0.008"})

@@ -14,7 +14,7 @@
 #include "apps/chains_report.hpp"
 #include "common/run_chainscope.hpp"
 #include "common/slurp.hpp"
-#include "sim/run_writer.hpp"
+#include "sim/io/run_writer.hpp"
 #include "common/synthetic_run.hpp"
 
 namespace chainscope {

@@ -6,8 +6,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "sim/event_sink.hpp"
-#include "sim/frame.hpp"
+#include "sim/model/event_sink.hpp"
+#include "sim/model/frame.hpp"
+#include "sim/scene/run_geometry.hpp"
 #include "tracking/chain_events.hpp"
 
 namespace chainscope::test {
@@ -21,6 +22,7 @@ inline sim::RunInfo make_run_info(std::size_t grains, double grain_radius = 0.00
   info.bodies.mass.push_back(5e-3);
   info.bodies.kind.push_back(static_cast<std::uint8_t>(sim::BodyKind::kIntruder));
   info.walls = {-0.2, 0.2, -0.2, 0.2};
+  info.geometry = sim::run_geometry(sim::Scene());  // the default scene's cell, grains and path
   info.dt = 3.2e-6;
   return info;
 }

@@ -7,7 +7,8 @@
 #include <cmath>
 #include <string>
 
-#include "sim/frame.hpp"
+#include "sim/model/run_info.hpp"
+#include "sim/scene/run_geometry.hpp"
 
 namespace chainscope::graph::testing {
 
@@ -16,8 +17,9 @@ class FrameBuilder {
   // Cell [xmin, xmax] x [ymin, ymax] (the walls), m.
   FrameBuilder(double xmin, double xmax, double ymin, double ymax) {
     info.walls = {xmin, xmax, ymin, ymax};
-    info.scene.cell.width = xmax - xmin;
-    info.scene.cell.height = ymax - ymin;
+    info.geometry = sim::run_geometry(sim::Scene());  // the default scene's grains and path
+    info.geometry.cell_width = xmax - xmin;
+    info.geometry.cell_height = ymax - ymin;
   }
 
   // Grains first, then at most one intruder (the order of docs/run_file.md, section 1.2).

@@ -6,7 +6,7 @@
 #include <cstring>
 #include <vector>
 
-#include "sim/frame.hpp"
+#include "sim/model/frame.hpp"
 
 namespace chainscope::testing {
 

@@ -12,8 +12,9 @@
 #include <numbers>
 #include <vector>
 
-#include "sim/event_sink.hpp"
-#include "sim/scene_loader.hpp"
+#include "sim/model/event_sink.hpp"
+#include "sim/scene/run_geometry.hpp"
+#include "sim/scene/scene_loader.hpp"
 
 namespace chainscope::test {
 
@@ -47,7 +48,7 @@ class SyntheticRun {
     scene.intruder.speed = o.speed;
     scene.run.frame_interval = o.frame_interval;
     scene.run.drag_interval = o.drag_interval;
-    info_.scene = scene;
+    info_.geometry = sim::run_geometry(scene);
     info_.scene_toml = sim::scene_to_toml(scene);
     const std::size_t n = static_cast<std::size_t>(o.columns) * static_cast<std::size_t>(o.rows);
     info_.bodies.radius.assign(n, kRadius);
@@ -118,7 +119,7 @@ class SyntheticRun {
     fr.angle.assign(bodies, 0.0f);
     fr.angular_velocity.assign(bodies, 0.0f);
     fr.contacts.clear();
-    const double xi = info_.scene.intruder.start.x() + o_.speed * t, yi = 0.0;
+    const double xi = info_.geometry.intruder_start.x() + o_.speed * t, yi = 0.0;
     const double s = kSpacing;
     // Grains ahead of the intruder are pushed along +x, less with distance (creep).
     for (std::size_t k = 0; k < n; ++k) {

@@ -5,8 +5,8 @@
 #include <random>
 #include <vector>
 
-#include "sim/grain_file.hpp"
-#include "sim/scene.hpp"
+#include "sim/io/grain_file.hpp"
+#include "sim/scene/scene.hpp"
 #include "sim/world.hpp"
 
 namespace chainscope::testing {

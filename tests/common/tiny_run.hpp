@@ -3,7 +3,7 @@
 #pragma once
 #include <cstdint>
 
-#include "sim/frame.hpp"
+#include "sim/model/run_info.hpp"
 
 namespace chainscope::testing {
 

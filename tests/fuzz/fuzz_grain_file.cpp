@@ -1,4 +1,4 @@
-// libFuzzer target: the grain-file reader (sim/grain_file.hpp, docs/scene.md, section 4), as a
+// libFuzzer target: the grain-file reader (sim/io/grain_file.hpp, docs/scene.md, section 4), as a
 // run with grains.file calls it: read_grain_file on a file holding the input bytes.
 //
 // InputError is the documented answer to a bad file; any other exception, a crash or a
@@ -16,8 +16,8 @@
 #include <string>
 #include <vector>
 
-#include "sim/errors.hpp"
-#include "sim/grain_file.hpp"
+#include "sim/model/errors.hpp"
+#include "sim/io/grain_file.hpp"
 
 namespace {
 

@@ -1,4 +1,4 @@
-// libFuzzer target: the run-file reader (sim/run_reader.hpp, docs/run_file.md, sections 2 and
+// libFuzzer target: the run-file reader (sim/io/run_reader.hpp, docs/run_file.md, sections 2 and
 // 3), as `chainscope info|fabric|drag|render|track-chains RUN.h5` call it: open a file holding
 // the input bytes, then read everything the reader offers (info, frame index, every frame,
 // drag samples, contact events, a replay).
@@ -17,9 +17,9 @@
 #include <fstream>
 #include <string>
 
-#include "sim/errors.hpp"
-#include "sim/event_sink.hpp"
-#include "sim/run_reader.hpp"
+#include "sim/model/errors.hpp"
+#include "sim/model/event_sink.hpp"
+#include "sim/io/run_reader.hpp"
 
 namespace {
 

@@ -1,4 +1,4 @@
-// libFuzzer target: the scene loader with `--set` overrides (sim/scene_loader.hpp), as
+// libFuzzer target: the scene loader with `--set` overrides (sim/scene/scene_loader.hpp), as
 // `chainscope simulate|scene SCENE.toml --set KEY=VALUE...` calls it (docs/scene.md, section 1).
 //
 // Input: TOML text, optionally followed by a line `#--set`; each line after it is one
@@ -14,8 +14,8 @@
 #include <string_view>
 #include <vector>
 
-#include "sim/errors.hpp"
-#include "sim/scene_loader.hpp"
+#include "sim/model/errors.hpp"
+#include "sim/scene/scene_loader.hpp"
 
 namespace {
 

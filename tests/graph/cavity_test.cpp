@@ -23,7 +23,7 @@ namespace {
 
 testing::FrameBuilder layout() {
   testing::FrameBuilder b(-0.020, 0.020, -0.020, 0.020);
-  b.info.scene.grains.diameters = {0.004, 0.005};
+  b.info.geometry.grain_diameters = {0.004, 0.005};
   for (int ix = -19; ix <= 19; ix += 2)
     for (int iy = -19; iy <= 19; iy += 2) {
       const bool hole = ix >= -15 && ix <= -1 && std::abs(iy) <= 5;
@@ -60,8 +60,8 @@ TEST(Cavity, DownstreamFollowsTheMotion) {
   // The same layout with the intruder moving along -x: downstream is now +x and the cavity
   // is the pair (9, +-1): 2 cells, 8 mm^2, one column: length 2 mm.
   auto b = layout();
-  b.info.scene.intruder.start = {0.1, 0.0};
-  b.info.scene.intruder.end = {-0.1, 0.0};
+  b.info.geometry.intruder_start = {0.1, 0.0};
+  b.info.geometry.intruder_end = {-0.1, 0.0};
   CavityFinder finder(b.info);
   const Cavity c = finder.find(b.frame);
   EXPECT_EQ(c.cells, 2u);

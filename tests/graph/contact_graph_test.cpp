@@ -15,7 +15,7 @@
 #include "common/frame_builder.hpp"
 #include "graph/chain_length.hpp"
 #include "graph/contact_graph.hpp"
-#include "sim/errors.hpp"
+#include "sim/model/errors.hpp"
 
 namespace chainscope::graph {
 namespace {

@@ -3,7 +3,7 @@
 
 #include "common/frame_builder.hpp"
 #include "graph/regions.hpp"
-#include "sim/errors.hpp"
+#include "sim/model/errors.hpp"
 
 namespace chainscope::graph {
 namespace {

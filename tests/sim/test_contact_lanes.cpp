@@ -7,7 +7,7 @@
 #include <random>
 
 #include "sim/contact_lanes.hpp"
-#include "sim/scene.hpp"
+#include "sim/scene/scene.hpp"
 
 using namespace chainscope;
 

@@ -6,7 +6,7 @@
 #include <cstdlib>
 
 #include "common/tolerance.hpp"
-#include "sim/errors.hpp"
+#include "sim/model/errors.hpp"
 #include "sim/packing.hpp"
 
 using namespace chainscope;

@@ -11,7 +11,7 @@
 #include <random>
 
 #include "common/test_scenes.hpp"
-#include "sim/errors.hpp"
+#include "sim/model/errors.hpp"
 #include "sim/run_state.hpp"
 #include "sim/world.hpp"
 

@@ -1,0 +1,32 @@
+# The modules' dependencies point one way (docs/analyses.md, section 1): a file may include
+# project headers only from the folders its module may use. Run as a test:
+#   cmake -DSOURCE_DIR=<repo> -P tests/layering.cmake
+# Fails naming every file and include that crosses a boundary.
+set(allowed_sim_model "sim/model")
+set(allowed_sim_scene "sim/model;sim/scene")
+set(allowed_sim_io "sim/model;sim/scene;sim/io")
+set(allowed_sim_parallel "sim/parallel")
+set(allowed_sim "sim/model;sim/scene;sim/io;sim/parallel;sim")
+set(allowed_graph "sim/model;graph")
+set(allowed_tracking "sim/model;graph;tracking")
+
+set(crossings "")
+foreach(module sim/model sim/scene sim/io sim/parallel sim graph tracking)
+  string(REPLACE "/" "_" key "${module}")
+  file(GLOB files "${SOURCE_DIR}/${module}/*.hpp" "${SOURCE_DIR}/${module}/*.cpp")
+  foreach(file IN LISTS files)
+    file(STRINGS "${file}" includes REGEX "^#include \"[a-z_]+/")
+    foreach(line IN LISTS includes)
+      string(REGEX REPLACE "^#include \"(.*)/[^/]+\".*$" "\\1" folder "${line}")
+      list(FIND allowed_${key} "${folder}" found)
+      if(found EQUAL -1)
+        file(RELATIVE_PATH rel "${SOURCE_DIR}" "${file}")
+        list(APPEND crossings "${rel}: ${line} (${module} may include ${allowed_${key}})")
+      endif()
+    endforeach()
+  endforeach()
+endforeach()
+if(crossings)
+  list(JOIN crossings "\n  " text)
+  message(FATAL_ERROR "includes across the modules' boundaries:\n  ${text}")
+endif()
