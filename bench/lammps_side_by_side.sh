@@ -1,12 +1,16 @@
 #!/usr/bin/env bash
 # Side-by-side speed of chainscope and LAMMPS (Debian's `lammps`) on the relaxed base-case
-# packing: the same Hertz-Mindlin law (pair_style granular hertz/material + mindlin, every
+# packing, or on a state of the base case given as a grain file (a loaded state, such as the
+# compacted front of bench/front_snapshot.py): the same Hertz-Mindlin law (pair_style granular hertz/material + mindlin, every
 # type pair explicit), 2D, no basal friction, the intruder dragged at V0, same dt, skin and
 # steps, one core each. Runs the two codes interleaved ROUNDS times and prints each run,
 # the medians and the ratio. Before timing it checks LAMMPS's restitution (head-on) and
 # its wall stiffness (largest overlap against Hertz) and prints what was corrected.
 #
-#   bash bench/lammps_side_by_side.sh [ROUNDS=5] [STEPS=20000]
+#   bash bench/lammps_side_by_side.sh [ROUNDS=5] [STEPS=20000] [GRAINS.csv INTRUDER_X]
+# GRAINS.csv: grains.file columns x,y,r[,vx,vy,omega] (docs/scene.md, section 4), both codes
+# starting from its positions and velocities (no contact history on either side);
+# INTRUDER_X: the intruder's centre x (m) in that state, on y = 0.
 # Needs: a release build (scripts/build.sh), `apt-get install -y lammps`.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
@@ -14,6 +18,13 @@ root="$(cd "$here/.." && pwd)"
 rounds="${1:-5}"
 steps="${2:-20000}"
 dt=3.2e-6
+state="${3:-}"
+intruder_x="${4:--0.16}"
+if [ -n "$state" ]; then
+  [ -f "$state" ] || { echo "GRAINS.csv = $state: no such file" >&2; exit 1; }
+  [ -n "${4:-}" ] || { echo "a grain file needs the intruder's x as well: ... $state INTRUDER_X" >&2; exit 1; }
+  state="$(cd "$(dirname "$state")" && pwd)/$(basename "$state")"
+fi
 bin="${CHAINSCOPE_BIN:-$root/build/release/chainscope}"  # or a build of your own
 [ -e "$bin" ] && bin="$(cd "$(dirname "$bin")" && pwd)/$(basename "$bin")"  # the script changes folder
 [ -x "$bin" ] || bash "$root/scripts/build.sh" release >/dev/null
@@ -21,17 +32,26 @@ command -v lmp >/dev/null || { echo "lammps is missing: apt-get install -y lammp
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 
-echo "== 1. the relaxed base-case packing (chainscope scene --pack)"
-"$bin" scene "$root/data/scenes/base_case.toml" --pack "$work/base.csv"
-# LAMMPS data file: type 1 small (d 4 mm), 2 large (5 mm), 3 the intruder at its start.
-awk -F, -v L=0.4 'NR == 1 { next }
-  { n++; x[n] = $1; y[n] = $2; r[n] = $3 }
+if [ -n "$state" ]; then
+  echo "== 1. the state $state, the intruder at x = $intruder_x m"
+  cp "$state" "$work/base.csv"
+else
+  echo "== 1. the relaxed base-case packing (chainscope scene --pack)"
+  "$bin" scene "$root/data/scenes/base_case.toml" --pack "$work/base.csv"
+fi
+# LAMMPS data file: type 1 small (d 4 mm), 2 large (5 mm), 3 the intruder; the grains'
+# velocities when the grain file has them (the intruder's is set by the deck's fix move).
+awk -F, -v L=0.4 -v xi="$intruder_x" 'NR == 1 { next }
+  { n++; x[n] = $1; y[n] = $2; r[n] = $3; vx[n] = $4 + 0; vy[n] = $5 + 0; w[n] = $6 + 0 }
   END {
     printf "chainscope base case\n\n%d atoms\n3 atom types\n\n", n + 1
     printf "%g %g xlo xhi\n%g %g ylo yhi\n-0.001 0.001 zlo zhi\n\nAtoms # sphere\n\n", -L/2, L/2, -L/2, L/2
     for (k = 1; k <= n; k++)
       printf "%d %d %.17g 1000 %.17g %.17g 0\n", k, (r[k] < 0.00225 ? 1 : 2), 2 * r[k], x[k], y[k]
-    printf "%d 3 0.016 1000 -0.16 0 0\n", n + 1
+    printf "%d 3 0.016 1000 %.17g 0 0\n", n + 1, xi
+    printf "\nVelocities\n\n"
+    for (k = 1; k <= n; k++) printf "%d %.17g %.17g 0 0 0 %.17g\n", k, vx[k], vy[k], w[k]
+    printf "%d 0 0 0 0 0 0\n", n + 1
   }' "$work/base.csv" > "$work/base.data"
 grains=$(($(wc -l < "$work/base.csv") - 1))
 echo "$grains grains"
@@ -64,7 +84,7 @@ for ((k = 1; k <= rounds; k++)); do
   lmp_ns+=("$l")
   rm -f "$work/cs.h5"
   "$bin" simulate "$root/data/scenes/base_case.toml" -o "$work/cs.h5" --threads 1 \
-    --set grains.file="$work/base.csv" --set basal.scale=0 --set speed.sleep=false \
+    --set grains.file="$work/base.csv" --set "intruder.start=[$intruder_x,0.0]" --set basal.scale=0 --set speed.sleep=false \
     --set run.duration="$duration" --set output.frames=false --set output.contacts=false > "$work/cs.log" 2>&1
   c=$(grep '^done:' "$work/cs.log" | sed -E 's/.* ([0-9.]+) ns per grain-step.*/\1/')
   cs_ns+=("$c")

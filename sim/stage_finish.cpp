@@ -8,8 +8,11 @@ namespace chainscope::sim {
 
 namespace {
 
-// One piece of a finish range, walked down when Down.
-template <bool All, bool Down>
+// One piece of a finish range, walked down when Down. Sleep: speed.sleep (the stillness
+// test); BasalWork: the basal rule is evaluated (on, or its skip turned off). Each
+// combination is its own loop, so that one without sleeping or basal work keeps no state
+// of theirs live.
+template <bool All, bool Down, bool Sleep, bool BasalWork>
 std::int64_t finish_piece(WorldState& s, std::int64_t begin, std::int64_t end, double h, std::int64_t& woke) {
   GrainStore& g = s.grains;
   const GrainPairs& p = s.neighbours.pairs();
@@ -17,8 +20,6 @@ std::int64_t finish_piece(WorldState& s, std::int64_t begin, std::int64_t end, d
   const std::uint32_t* __restrict list = s.sets.active().data();
   const BasalLaw basal = s.basal;
   const bool basal_on = basal.enabled();
-  const bool basal_work = basal_on || !s.speed.basal_skip;
-  const bool sleep_on = s.speed.sleep;
   const double still_speed = s.speed.sleep_speed;
   const double delay = s.speed.sleep_delay;
   const bool coulomb = basal.rule == BasalRule::kCoulomb;
@@ -104,7 +105,7 @@ std::int64_t finish_piece(WorldState& s, std::int64_t begin, std::int64_t end, d
     }
     torque[k] = tq;
     bool held = false;
-    if (basal_work) {
+    if constexpr (BasalWork) {
       const BasalOutcome o = apply_basal(basal, mass[k], vx[k], vy[k], fx, fy);
       fx = o.fx;
       fy = o.fy;
@@ -125,7 +126,7 @@ std::int64_t finish_piece(WorldState& s, std::int64_t begin, std::int64_t end, d
       vy[k] += h * fy * im[k];
     }
     om[k] += h * tq * ii[k];
-    if (sleep_on) {
+    if constexpr (Sleep) {
       // Still: held, and neither turning nor pushed to turn faster than the still speed; or
       // held with no contact load at all (a free spinner: only its angle changes, exactly).
       // Under "stop" and "creep" a still grain's mean creep speed is at most the sleep creep
@@ -142,16 +143,29 @@ std::int64_t finish_piece(WorldState& s, std::int64_t begin, std::int64_t end, d
   return bad;
 }
 
+template <bool All, bool Sleep, bool BasalWork>
+std::int64_t finish_walk(WorldState& s, int tid, int threads, std::int64_t begin, std::int64_t end, double h,
+                         std::int64_t& woke) {
+  std::int64_t bad = std::numeric_limits<std::int64_t>::max();
+  WorkSplit::walk(tid, threads, begin, end, [&](std::int64_t b, std::int64_t e, bool down) {
+    bad = std::min(bad, down ? finish_piece<All, true, Sleep, BasalWork>(s, b, e, h, woke)
+                             : finish_piece<All, false, Sleep, BasalWork>(s, b, e, h, woke));
+  });
+  return bad;
+}
+
 }  // namespace
 
 template <bool All>
 std::int64_t finish_range(WorldState& s, int tid, int threads, std::int64_t begin, std::int64_t end, double h,
                           std::int64_t& woke) {
-  std::int64_t bad = std::numeric_limits<std::int64_t>::max();
-  WorkSplit::walk(tid, threads, begin, end, [&](std::int64_t b, std::int64_t e, bool down) {
-    bad = std::min(bad, down ? finish_piece<All, true>(s, b, e, h, woke) : finish_piece<All, false>(s, b, e, h, woke));
-  });
-  return bad;
+  const bool sleep = s.speed.sleep;
+  const bool basal_work = s.basal.enabled() || !s.speed.basal_skip;
+  if (sleep)
+    return basal_work ? finish_walk<All, true, true>(s, tid, threads, begin, end, h, woke)
+                      : finish_walk<All, true, false>(s, tid, threads, begin, end, h, woke);
+  return basal_work ? finish_walk<All, false, true>(s, tid, threads, begin, end, h, woke)
+                    : finish_walk<All, false, false>(s, tid, threads, begin, end, h, woke);
 }
 
 template std::int64_t finish_range<true>(WorldState&, int, int, std::int64_t, std::int64_t, double, std::int64_t&);
