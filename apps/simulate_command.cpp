@@ -105,8 +105,10 @@ void print_summary(const sim::RunSummary& s, const sim::RunInfo& info, const sim
              s.grains, s.steps, s.frames, s.wall_seconds, s.ns_per_grain_step, s.neighbour_builds);
   fmt::print("mean drag |F_D| = {:.4g} N (intruder floor friction {:.4g} N, not included); held fraction {:.3f}\n",
              s.mean_drag, info.intruder_floor_friction, s.mean_held_fraction);
-  fmt::print("awake fraction {:.3f} ({} wake-ups{})\n", s.awake_fraction, s.wakes,
-             scene.speed.sleep ? "" : "; sleeping off");
+  // The cost of one integrated grain: the stepping time over the awake grain-steps.
+  const double awake_ns = s.awake_fraction > 0.0 ? s.ns_per_grain_step / s.awake_fraction : 0.0;
+  fmt::print("awake fraction {:.3f} ({} wake-ups{}), {:.1f} ns per awake grain-step\n", s.awake_fraction, s.wakes,
+             scene.speed.sleep ? "" : "; sleeping off", awake_ns);
   if (!scene.speed.frame_skip)
     fmt::print("frame skip off: {} frames built on steps without a due frame and dropped ({} contacts in them)\n",
                s.idle_frames, s.idle_frame_contacts);

@@ -1,6 +1,8 @@
 // `chainscope simulate` end to end: exit codes, nothing overwritten on bad input, blow-up
 // detection, and a real run killed with SIGKILL leaving a file readable to its last frame.
 #include <gtest/gtest.h>
+
+#include <cstdio>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -56,6 +58,15 @@ TEST_F(SimulateCli, RunsASmallSceneAndReportsTheSummary) {
   EXPECT_NE(r.out.find("ns per grain-step"), std::string::npos);
   EXPECT_NE(r.out.find("mean drag"), std::string::npos);
   EXPECT_TRUE(r.err.empty()) << "a pipe gets no progress line: " << r.err;
+  // The cost of an awake grain is the cost per grain-step over the awake fraction.
+  double per_step = 0, fraction = 0, per_awake = 0;
+  ASSERT_EQ(std::sscanf(r.out.substr(r.out.find("s wall, ")).c_str(), "s wall, %lf ns per grain-step", &per_step), 1) << r.out;
+  ASSERT_EQ(std::sscanf(r.out.substr(r.out.find("awake fraction")).c_str(), "awake fraction %lf", &fraction), 1) << r.out;
+  const std::string awake = r.out.substr(r.out.find("wake-ups"));
+  ASSERT_EQ(std::sscanf(awake.substr(awake.find("), ") + 3).c_str(), "%lf ns per awake grain-step", &per_awake), 1) << r.out;
+  ASSERT_GT(fraction, 0.0);
+  // Each printed to a tenth (the fraction to a thousandth): the quotient of the rounded ones within their rounding.
+  EXPECT_NEAR(per_awake, per_step / fraction, 0.05 / fraction + per_step * 0.0005 / (fraction * fraction) + 0.05) << r.out;
   chainscope::sim::RunReader reader(dir_ / "run.h5");
   EXPECT_TRUE(reader.complete());
   // 0.4 s of travel at 0.01 s a frame, plus the frame at t = 0.
