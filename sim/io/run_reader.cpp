@@ -289,21 +289,21 @@ struct RunReader::Impl {
   // /bodies and /frames anyway): load with it cleared, then put the name back.
   Scene load_stored_scene(const std::string& text) const {
     const std::string origin = fmt::format("{} (root attribute scene_toml)", path.string());
-    Scene scene;
+    Scene loaded;
     try {
-      scene = load_scene_string(text, origin, {}, {"grains.file=\"\""});
+      loaded = load_scene_string(text, origin, {}, {"grains.file=\"\""});
     } catch (const InputError& e) {
       fail(fmt::format("its stored scene does not load: {}", e.what()));
     }
     try {
       const toml::table root = toml::parse(text, std::string_view(origin));
-      scene.grains.file = root["grains"]["file"].value_or(std::string());
+      loaded.grains.file = root["grains"]["file"].value_or(std::string());
       // Files written before basal.rule existed ran the Coulomb rule (docs/run_file.md).
-      if (!root["basal"]["rule"]) scene.basal.rule = BasalRule::kCoulomb;
+      if (!root["basal"]["rule"]) loaded.basal.rule = BasalRule::kCoulomb;
     } catch (const toml::parse_error&) {
       // Parsed fine above; cannot happen. Keep the name empty.
     }
-    return scene;
+    return loaded;
   }
 
   void read_info() {
