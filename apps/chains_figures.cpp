@@ -55,7 +55,7 @@ void draw_chain_on_network(const sim::RunInfo& info, const NetworkSnapshot& snap
   const auto& pos = snap.position;
   const std::size_t bodies = info.bodies.size();
   const std::int64_t intruder = info.bodies.intruder_index();
-  const double d_g = info.geometry.mean_grain_diameter;
+  const double d_g = info.geometry.mean_grain_diameter();
   auto px = [&](std::size_t b) { return static_cast<double>(pos[2 * b]); };
   auto py = [&](std::size_t b) { return static_cast<double>(pos[2 * b + 1]); };
 

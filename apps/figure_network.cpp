@@ -48,7 +48,7 @@ void draw_network(const sim::RunInfo& info, const sim::Frame& frame, const Netwo
   cairo_rectangle(cr, X(box.xmin), Y(box.ymax), lx * scale, ly * scale);
   cairo_stroke(cr);
 
-  const double d_g = info.geometry.mean_grain_diameter;
+  const double d_g = info.geometry.mean_grain_diameter();
   std::vector<Disk> disks;
   disks.reserve(bodies);
   for (std::size_t i = 0; i < bodies; ++i)

@@ -47,7 +47,7 @@ void FabricReport::on_start(const sim::RunInfo& info) {
   info_ = info;
   regions_ = std::make_unique<graph::Regions>(graph::cell_box(info), options_.regions);
   cavity_ = std::make_unique<graph::CavityFinder>(info, options_.cavity);
-  d_g_ = info.geometry.mean_grain_diameter;
+  d_g_ = info.geometry.mean_grain_diameter();
   intruder_ = info.bodies.intruder_index();
   folder_ = make_report_folder(out_dir_, "fabric");
   fabric_csv_.open(folder_ / "fabric.csv", {"time", "network", "region", "n", "z", "rho", "r1", "r2", "angle_deg"});

@@ -19,6 +19,11 @@ duration="${4:-0.1}"
 threads="${5:-2}"
 rule="${6:-coulomb}"
 [ -f "$state" ] || { echo "GRAINS.csv = $state: no such file" >&2; exit 1; }
+number='^-?[0-9]+([.][0-9]*)?([eE][-+]?[0-9]+)?$'
+[[ "$intruder_x" =~ $number ]] || { echo "INTRUDER_X = $intruder_x: expected a number (m)" >&2; exit 1; }
+[[ "$rounds" =~ ^[1-9][0-9]*$ ]] || { echo "ROUNDS = $rounds: expected a whole number >= 1" >&2; exit 1; }
+[[ "$duration" =~ $number ]] || { echo "DURATION = $duration: expected a number (s)" >&2; exit 1; }
+[[ "$threads" =~ ^[0-9]+$ ]] || { echo "THREADS = $threads: expected a whole number (0: every processor)" >&2; exit 1; }
 state="$(cd "$(dirname "$state")" && pwd)/$(basename "$state")"
 bin="${CHAINSCOPE_BIN:-$root/build/release/chainscope}"
 [ -x "$bin" ] || bash "$root/scripts/build.sh" release >/dev/null
@@ -29,7 +34,11 @@ run() {  # $1 = true or false (speed.sleep); prints "ns_per_grain_step awake_fra
   rm -f "$work/run.h5"
   "$bin" simulate "$root/data/scenes/base_case.toml" -o "$work/run.h5" --threads "$threads" \
     --set grains.file="$state" --set "intruder.start=[$intruder_x,0.0]" --set basal.rule="$rule" \
-    --set run.duration="$duration" --set speed.sleep="$1" --set output.frames=false > "$work/log" 2>&1
+    --set run.duration="$duration" --set speed.sleep="$1" --set output.frames=false > "$work/log" 2>&1 || {
+    echo "chainscope simulate failed (speed.sleep = $1):" >&2
+    tail -5 "$work/log" >&2
+    return 1
+  }
   local per awake
   per=$(sed -nE 's/^done: .* ([0-9.]+) ns per grain-step.*/\1/p' "$work/log")
   awake=$(sed -nE 's/^awake fraction ([0-9.]+) .* ([0-9.]+) ns per awake grain-step$/\1 \2/p' "$work/log")
@@ -40,8 +49,10 @@ echo "state $state, intruder at x = $intruder_x m, $duration s, $threads threads
 on_awake=()
 off_awake=()
 for ((k = 1; k <= rounds; k++)); do
-  read -r p_on f_on a_on < <(run true)
-  read -r p_off f_off a_off < <(run false)
+  on=$(run true) || exit 1
+  off=$(run false) || exit 1
+  read -r p_on f_on a_on <<< "$on"
+  read -r p_off f_off a_off <<< "$off"
   on_awake+=("$a_on")
   off_awake+=("$a_off")
   echo "round $k: sleeping on $p_on ns per grain-step, awake fraction $f_on, $a_on ns per awake grain-step;" \

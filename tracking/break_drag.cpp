@@ -20,7 +20,7 @@ BreakDragCollector::BreakDragCollector(BreakDragOptions options) : options_(opti
 
 void BreakDragCollector::on_start(const sim::RunInfo& info) {
   motion_.reset(info);
-  d_g_ = info.geometry.mean_grain_diameter;
+  d_g_ = info.geometry.mean_grain_diameter();
   window_ = options_.window;
   fixed_ = false;
   recent_.clear();

@@ -25,7 +25,7 @@ void ChainTracker::on_start(const sim::RunInfo& info) {
   intruder_ = info.bodies.intruder_index();
   bodies_ = info.bodies;
   motion_.reset(info);
-  d_g_ = info.geometry.mean_grain_diameter;
+  d_g_ = info.geometry.mean_grain_diameter();
   alive_.clear();
   next_id_ = 1;
   stats_ = {};

@@ -135,7 +135,7 @@ CreepCollector::CreepCollector(CreepOptions options)
 
 void CreepCollector::on_start(const sim::RunInfo& info) {
   motion_.reset(info);
-  d_g_ = info.geometry.mean_grain_diameter;
+  d_g_ = info.geometry.mean_grain_diameter();
   points_.clear();
   ensemble_ = CreepEnsemble(options_.fractions);
 }

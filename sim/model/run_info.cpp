@@ -15,10 +15,7 @@ RunGeometry geometry_of_bodies(const Bodies& bodies, const WallBox& walls) {
     small = std::min(small, 2.0 * bodies.radius[i]);
     large = std::max(large, 2.0 * bodies.radius[i]);
   }
-  if (large > 0.0) {
-    g.grain_diameters = {small, large};
-    g.mean_grain_diameter = 0.5 * (small + large);
-  }
+  if (large > 0.0) g.grain_diameters = {small, large};
   return g;
 }
 

@@ -18,8 +18,9 @@ namespace chainscope::sim {
 struct RunGeometry {
   double cell_width = 0.0, cell_height = 0.0;     // m
   std::array<double, 2> grain_diameters{};        // m: small, large
-  double mean_grain_diameter = 0.0;               // m: d_g = (d_s + d_l) / 2
   Eigen::Vector2d intruder_start{0.0, 0.0}, intruder_end{0.0, 0.0};  // m
+  // d_g = (d_s + d_l) / 2, m (as Scene::mean_grain_diameter).
+  double mean_grain_diameter() const { return 0.5 * (grain_diameters[0] + grain_diameters[1]); }
 };
 
 // The geometry of a run file that stores no scene, from its bodies and walls: the cell is

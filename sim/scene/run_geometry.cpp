@@ -7,7 +7,6 @@ RunGeometry run_geometry(const Scene& scene) {
   g.cell_width = scene.cell.width;
   g.cell_height = scene.cell.height;
   g.grain_diameters = scene.grains.diameters;
-  g.mean_grain_diameter = scene.mean_grain_diameter();
   g.intruder_start = scene.intruder.start;
   g.intruder_end = scene.intruder.end;
   return g;

@@ -232,7 +232,7 @@ void expect_run_eq(const RunData& run, const RunReader& reader, std::size_t fram
   EXPECT_EQ(info.geometry.cell_width, 0.2);
   EXPECT_EQ(info.geometry.cell_height, 0.15);
   EXPECT_EQ(info.geometry.grain_diameters[1], 0.005);
-  EXPECT_DOUBLE_EQ(info.geometry.mean_grain_diameter, 0.0045);
+  EXPECT_DOUBLE_EQ(info.geometry.mean_grain_diameter(), 0.0045);
   EXPECT_EQ(info.geometry.intruder_end.x(), reader.scene().intruder.end.x());
   EXPECT_EQ(info.created, run.info.created);
   EXPECT_EQ(info.chainscope_version, CHAINSCOPE_VERSION);
@@ -446,6 +446,29 @@ TEST_F(RunFileTest, ZeroFramesAndNoContacts) {
   EXPECT_TRUE(reader.complete());
   EXPECT_EQ(reader.frame_count(), 0u);
   EXPECT_TRUE(reader.frame_times().empty());
+}
+
+// A file that stores no scene gives the analyses the geometry of its bodies and walls:
+// the walls' box, the smallest and largest grain's diameter (not the intruder's), no path.
+TEST_F(RunFileTest, GeometryWithoutAStoredSceneComesFromTheBodies) {
+  RunData run = make_run(0);
+  run.info.scene_toml.clear();
+  const fs::path path = dir_ / "run.h5";
+  write_run(path, run);
+  const RunReader reader(path);
+  const RunGeometry& g = reader.info().geometry;
+  EXPECT_EQ(g.cell_width, 0.2);
+  EXPECT_EQ(g.cell_height, 0.15);
+  EXPECT_EQ(g.grain_diameters[0], 0.004);
+  EXPECT_EQ(g.grain_diameters[1], 0.005);
+  EXPECT_DOUBLE_EQ(g.mean_grain_diameter(), 0.0045);
+  EXPECT_EQ(g.intruder_start, g.intruder_end);
+  // Bodies without a grain have no grain diameter (the cavity grid then asks for a spacing).
+  Bodies intruder_only;
+  intruder_only.radius = {0.008};
+  intruder_only.mass = {0.0056};
+  intruder_only.kind = {static_cast<std::uint8_t>(BodyKind::kIntruder)};
+  EXPECT_EQ(geometry_of_bodies(intruder_only, run.info.walls).grain_diameters[1], 0.0);
 }
 
 TEST_F(RunFileTest, PartFileUntilFinishThenRename) {
