@@ -11,6 +11,7 @@
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 root="$(cd "$here/.." && pwd)"
+source "$here/lib.sh"
 [ $# -ge 2 ] || { echo "usage: bash bench/awake_cost.sh GRAINS.csv INTRUDER_X [ROUNDS] [DURATION] [THREADS] [RULE]" >&2; exit 1; }
 state="$1"
 intruder_x="$2"
@@ -19,10 +20,9 @@ duration="${4:-0.1}"
 threads="${5:-2}"
 rule="${6:-coulomb}"
 [ -f "$state" ] || { echo "GRAINS.csv = $state: no such file" >&2; exit 1; }
-number='^-?[0-9]+([.][0-9]*)?([eE][-+]?[0-9]+)?$'
-[[ "$intruder_x" =~ $number ]] || { echo "INTRUDER_X = $intruder_x: expected a number (m)" >&2; exit 1; }
+[[ "$intruder_x" =~ $number_pattern ]] || { echo "INTRUDER_X = $intruder_x: expected a number (m)" >&2; exit 1; }
 [[ "$rounds" =~ ^[1-9][0-9]*$ ]] || { echo "ROUNDS = $rounds: expected a whole number >= 1" >&2; exit 1; }
-[[ "$duration" =~ $number ]] || { echo "DURATION = $duration: expected a number (s)" >&2; exit 1; }
+[[ "$duration" =~ $number_pattern ]] || { echo "DURATION = $duration: expected a number (s)" >&2; exit 1; }
 [[ "$threads" =~ ^[0-9]+$ ]] || { echo "THREADS = $threads: expected a whole number (0: every processor)" >&2; exit 1; }
 state="$(cd "$(dirname "$state")" && pwd)/$(basename "$state")"
 bin="${CHAINSCOPE_BIN:-$root/build/release/chainscope}"
@@ -34,11 +34,8 @@ run() {  # $1 = true or false (speed.sleep); prints "ns_per_grain_step awake_fra
   rm -f "$work/run.h5"
   "$bin" simulate "$root/data/scenes/base_case.toml" -o "$work/run.h5" --threads "$threads" \
     --set grains.file="$state" --set "intruder.start=[$intruder_x,0.0]" --set basal.rule="$rule" \
-    --set run.duration="$duration" --set speed.sleep="$1" --set output.frames=false > "$work/log" 2>&1 || {
-    echo "chainscope simulate failed (speed.sleep = $1):" >&2
-    tail -5 "$work/log" >&2
-    return 1
-  }
+    --set run.duration="$duration" --set speed.sleep="$1" --set output.frames=false > "$work/log" 2>&1 ||
+    fail_with_log "chainscope simulate (speed.sleep = $1)" "$work/log" || return 1
   local per awake
   per=$(sed -nE 's/^done: .* ([0-9.]+) ns per grain-step.*/\1/p' "$work/log")
   awake=$(sed -nE 's/^awake fraction ([0-9.]+) .* ([0-9.]+) ns per awake grain-step$/\1 \2/p' "$work/log")
@@ -58,7 +55,6 @@ for ((k = 1; k <= rounds; k++)); do
   echo "round $k: sleeping on $p_on ns per grain-step, awake fraction $f_on, $a_on ns per awake grain-step;" \
        "off $p_off ns per grain-step"
 done
-median() { printf '%s\n' "$@" | sort -g | awk '{ a[NR] = $1 } END { print (NR % 2 ? a[(NR + 1) / 2] : 0.5 * (a[NR / 2] + a[NR / 2 + 1])) }'; }
 mon=$(median "${on_awake[@]}")
 moff=$(median "${off_awake[@]}")
 awk -v a="$mon" -v b="$moff" 'BEGIN { printf "median: an awake grain costs %.2f ns a step with sleeping on, %.2f with every grain integrated: %.2fx\n", a, b, a / b }'

@@ -15,11 +15,15 @@
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 root="$(cd "$here/.." && pwd)"
+source "$here/lib.sh"
 rounds="${1:-5}"
 steps="${2:-20000}"
 dt=3.2e-6
 state="${3:-}"
 intruder_x="${4:--0.16}"
+[[ "$rounds" =~ ^[1-9][0-9]*$ ]] || { echo "ROUNDS = $rounds: expected a whole number >= 1" >&2; exit 1; }
+[[ "$steps" =~ ^[1-9][0-9]*$ ]] || { echo "STEPS = $steps: expected a whole number >= 1" >&2; exit 1; }
+[[ "$intruder_x" =~ $number_pattern ]] || { echo "INTRUDER_X = $intruder_x: expected a number (m)" >&2; exit 1; }
 if [ -n "$state" ]; then
   [ -f "$state" ] || { echo "GRAINS.csv = $state: no such file" >&2; exit 1; }
   [ -n "${4:-}" ] || { echo "a grain file needs the intruder's x as well: ... $state INTRUDER_X" >&2; exit 1; }
@@ -54,6 +58,7 @@ awk -F, -v L=0.4 -v xi="$intruder_x" 'NR == 1 { next }
     printf "%d 0 0 0 0 0 0\n", n + 1
   }' "$work/base.csv" > "$work/base.data"
 grains=$(($(wc -l < "$work/base.csv") - 1))
+cs_grains="${state:-$work/base.csv}"  # chainscope reads the user's file, so its errors name it
 echo "$grains grains"
 
 echo "== 2. checks of the LAMMPS models (bench/lammps/in.headon, r = 2 mm grains at 0.1 m/s)"
@@ -78,19 +83,19 @@ cs_ns=()
 duration=$(awk -v n="$steps" -v dt="$dt" 'BEGIN { printf "%.10g", n * dt }')
 for ((k = 1; k <= rounds; k++)); do
   lmp -in "$here/lammps/in.side_by_side" -var data "$work/base.data" -var dt "$dt" -var nrun "$steps" \
-    -var egg 0.158 -var egx 0.6 > "$work/lmp.log" 2>&1
+    -var egg 0.158 -var egx 0.6 > "$work/lmp.log" 2>&1 || fail_with_log "LAMMPS (round $k)" "$work/lmp.log" || exit 1
   loop=$(grep 'Loop time of' "$work/lmp.log" | tail -1 | awk '{ print $4 }')
   l=$(awk -v t="$loop" -v n="$steps" -v g="$grains" 'BEGIN { printf "%.2f", 1e9 * t / (n * g) }')
   lmp_ns+=("$l")
   rm -f "$work/cs.h5"
   "$bin" simulate "$root/data/scenes/base_case.toml" -o "$work/cs.h5" --threads 1 \
-    --set grains.file="$work/base.csv" --set "intruder.start=[$intruder_x,0.0]" --set basal.scale=0 --set speed.sleep=false \
-    --set run.duration="$duration" --set output.frames=false --set output.contacts=false > "$work/cs.log" 2>&1
+    --set grains.file="$cs_grains" --set "intruder.start=[$intruder_x,0.0]" --set basal.scale=0 --set speed.sleep=false \
+    --set run.duration="$duration" --set output.frames=false --set output.contacts=false > "$work/cs.log" 2>&1 ||
+    fail_with_log "chainscope simulate (round $k)" "$work/cs.log" || exit 1
   c=$(grep '^done:' "$work/cs.log" | sed -E 's/.* ([0-9.]+) ns per grain-step.*/\1/')
   cs_ns+=("$c")
   echo "round $k: LAMMPS $l ns per grain-step, chainscope $c ns per grain-step"
 done
-median() { printf '%s\n' "$@" | sort -g | awk '{ a[NR] = $1 } END { print (NR % 2 ? a[(NR + 1) / 2] : 0.5 * (a[NR / 2] + a[NR / 2 + 1])) }'; }
 ml=$(median "${lmp_ns[@]}")
 mc=$(median "${cs_ns[@]}")
 awk -v l="$ml" -v c="$mc" 'BEGIN { printf "median: LAMMPS %.2f ns, chainscope %.2f ns per grain-step; chainscope is %.2fx faster\n", l, c, l / c }'
