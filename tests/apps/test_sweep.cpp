@@ -166,6 +166,36 @@ TEST_F(Sweep, SummaryIsTheEnsembleOfTheRunsAndARerunSkipsFinishedRuns) {
   EXPECT_EQ(slurp(out / "summary.csv"), before);
 }
 
+// A run that stops with an error leaves failed.txt; the summary counts it in its case's
+// `failed` and not in `seeds`, the sweep ends with exit code 2, and running it again tries
+// the failed runs again (and counts them once).
+TEST_F(Sweep, AFailedRunIsCountedInItsCaseAndTheSweepEndsWithExitCode2) {
+  tiny_scene();
+  // run.max_overlap = 0.001: the first grain the intruder meets overloads within 100 steps.
+  sweep_file("scene = \"tiny.toml\"\nseeds = 2\n[vary]\n\"run.max_overlap\" = [0.2, 0.001]\n");
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    SCOPED_TRACE(attempt);
+    const CommandResult r = run(words({chainscope_binary(), "sweep sweep.toml -o out"}));
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find("2 of "), std::string::npos) << r.err;
+    const auto summary = sim::read_csv_table(dir_ / "out" / "summary.csv").rows;
+    ASSERT_EQ(summary.size(), 2u);
+    EXPECT_EQ(summary[0].at("run.max_overlap"), "0.2");
+    EXPECT_EQ(summary[0].at("seeds"), "2");
+    EXPECT_EQ(summary[0].at("failed"), "0");
+    EXPECT_TRUE(std::isfinite(number(summary[0], "drag_mean")));
+    EXPECT_EQ(summary[1].at("run.max_overlap"), "0.001");
+    EXPECT_EQ(summary[1].at("seeds"), "0");
+    EXPECT_EQ(summary[1].at("failed"), "2");
+    EXPECT_EQ(summary[1].at("drag_mean"), "nan");
+    for (const char* seed : {"seed-1", "seed-2"}) {
+      const fs::path failed = dir_ / "out" / "run.max_overlap=0.001" / seed / "failed.txt";
+      ASSERT_TRUE(fs::exists(failed)) << failed;
+      EXPECT_NE(slurp(failed).find("run.max_overlap"), std::string::npos);
+    }
+  }
+}
+
 // A run killed after a checkpoint is resumed by the next attempt (docs/run_file.md,
 // section 6): its run file equals an uninterrupted run's dataset for dataset, its reports
 // (made again from the finished file) and its metrics are the same.
