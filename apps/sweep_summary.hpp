@@ -1,6 +1,7 @@
 // DIR/summary.csv of a sweep (docs/sweep.md, "Summary"): one row per case with the values of
-// the varied keys, the number of finished seeds and of failed ones, and for each metric of named_metrics the
-// ensemble mean over the seeds and its standard error (apps/run_metrics.hpp).
+// the varied keys, the number of finished seeds and of failed runs, and for each metric of
+// named_metrics the ensemble mean over the seeds and its standard error
+// (apps/run_metrics.hpp).
 #pragma once
 #include <filesystem>
 
