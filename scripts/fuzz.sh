@@ -45,11 +45,12 @@ for t in "${targets[@]}"; do
   rm -rf "$work"
   mkdir -p "$work/corpus" "$work/findings"
   cp tests/fuzz/corpus/"$t"/* "$work/corpus/"
-  # The run reader's inputs are HDF5 files, a hundred times slower each, and random mutation
-  # of their global heap reaches HDF5's own faults (docs/fuzzing.md, section 3) after some
-  # 540 inputs from seed 1: a fixed-seed pass gives it a quarter of N.
+  # The run reader's inputs are HDF5 files, and random mutation of their global heap reaches
+  # HDF5's own faults (docs/fuzzing.md, section 3) after a few hundred inputs, at a count
+  # that varies from one machine to the next even from a fixed seed: a fixed-seed pass
+  # replays its corpus (-runs=0) and leaves mutation to a timed pass.
   n="$runs_only"
-  [ -n "$n" ] && [ "$t" = fuzz_run_reader ] && n=$(( n / 4 ))
+  [ -n "$n" ] && [ "$t" = fuzz_run_reader ] && n=0
   if [ -n "$n" ]; then budget=(-runs="$n" -seed=1); else budget=(-max_total_time="$seconds"); fi
   args=("${budget[@]}" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
         -artifact_prefix="$work/findings/")
@@ -57,7 +58,8 @@ for t in "${targets[@]}"; do
   # HDF5 may ask malloc for what a damaged file says and cope with null (fuzz_run_reader.cpp);
   # the RSS limit still bounds what is really used.
   [ "$t" = fuzz_run_reader ] && args+=(-malloc_limit_mb=1048576)
-  if [ -n "$n" ]; then echo "fuzz: $t, $n inputs from seed 1"; else echo "fuzz: $t for $seconds s"; fi
+  if [ "$n" = 0 ]; then echo "fuzz: $t, its corpus"
+  elif [ -n "$n" ]; then echo "fuzz: $t, $n inputs from seed 1"; else echo "fuzz: $t for $seconds s"; fi
   rc=0
   build/fuzz/tests/fuzz/"$t" "${args[@]}" "$work/corpus" >"$work/log.txt" 2>&1 || rc=$?
   runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$work/log.txt" | tail -n 1)
