@@ -12,8 +12,8 @@ join grains. Needs h5py (Debian: python3-h5py).
 import sys
 
 
-def components(n, a, b):
-    """Sizes of the components of n vertices joined by the edges (a[i], b[i])."""
+def components(n, edges):
+    """Sizes of the components of n vertices joined by the edges (i, j), largest first."""
     parent = list(range(n))
 
     def root(i):
@@ -22,7 +22,7 @@ def components(n, a, b):
             i = parent[i]
         return i
 
-    for i, j in zip(a, b):
+    for i, j in edges:
         ri, rj = root(i), root(j)
         if ri != rj:
             parent[max(ri, rj)] = min(ri, rj)
@@ -62,7 +62,7 @@ def main(argv):
         s, e = int(offset[k]), int(offset[k + 1])
         a, b = body_a[s:e], body_b[s:e]
         pairs = [(int(i), int(j)) for i, j in zip(a, b) if 0 <= i < grains and 0 <= j < grains]
-        sizes = components(grains, [p[0] for p in pairs], [p[1] for p in pairs])
+        sizes = components(grains, pairs)
         free = sum(1 for x in sizes if x == 1)
         second = sizes[1] if len(sizes) > 1 else 0
         print(f"{k},{times[k]:.6g},{grains},{len(pairs)},{free},{sizes[0]},{second},{sizes[0] / grains:.3f}")
