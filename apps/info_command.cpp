@@ -180,7 +180,10 @@ void run_info(const InfoOptions& o) {
     const auto& b = scene.basal;
     row("", fmt::format("basal: rule {}{}, dynamic {:.3g}, static {:.3g}, intruder {:.3g}, v' = {:.3g} m/s, scale {:.3g}",
                         sim::basal_rule_name(b.rule),
-                        b.rule == sim::BasalRule::kCreep ? fmt::format(" (creep_time {:.3g} s)", b.creep_time) : "",
+                        b.rule == sim::BasalRule::kCreep
+                            ? fmt::format(" (creep_time {:.3g} s, crossing {})", b.creep_time,
+                                          sim::kCreepCrossingNames[static_cast<std::size_t>(b.creep_crossing)])
+                            : "",
                         b.grain_dynamic, b.grain_static, b.intruder_dynamic, b.threshold_speed, b.scale));
     const auto& r = scene.run;
     row("", fmt::format("run: duration {}, frame_interval {:.4g} s, drag_interval {:.4g} s",

@@ -3,6 +3,7 @@
 // once per step at the velocity update, from the half-step centre velocity and the
 // resultant contact force of that step.
 #pragma once
+#include <algorithm>
 #include <cmath>
 
 #include "sim/scene/scene.hpp"
@@ -24,6 +25,10 @@ struct BasalLaw {
   // first force evaluation, where no step ends, it is the same, as if the grain had been
   // stopped in a step before.
   double stop_kick(double dt) const { return rule == BasalRule::kCoulomb ? 0.0 : creep_time - 0.5 * dt; }
+  // "creep" with basal.creep_crossing = "path" (docs/physics.md, section 6.3): the grain is
+  // stopped where its velocity's path over the step comes below v', and only while the creep
+  // velocity it would then get stays at or below v'.
+  bool along_path = false;
 };
 
 struct BasalOutcome {
@@ -33,31 +38,99 @@ struct BasalOutcome {
   bool held;
 };
 
+namespace basal_detail {
+
+// Dynamic friction -mu_d m g u/|u| on a grain moving at u = (vx, vy) != 0.
+inline BasalOutcome sliding(const BasalLaw& law, double mass, double vx, double vy, double cx, double cy) {
+  const double s = law.dynamic_force * mass / std::sqrt(vx * vx + vy * vy);
+  return {cx - s * vx, cy - s * vy, false};
+}
+
+// "stop" and "creep": static friction -mu_s m g u/|u| against the velocity u; at u = 0
+// exactly, against the contact force (the motion it would start); none without either.
+inline BasalOutcome stopped(const BasalLaw& law, double mass, double vx, double vy, double cx, double cy) {
+  const double limit = law.static_force * mass;
+  const double speed2 = vx * vx + vy * vy;
+  if (speed2 > 0.0) {
+    const double s = limit / std::sqrt(speed2);
+    return {cx - s * vx, cy - s * vy, true};
+  }
+  const double c2 = cx * cx + cy * cy;
+  if (c2 == 0.0) return {cx, cy, true};
+  const double s = limit / std::sqrt(c2);
+  return {cx - s * cx, cy - s * cy, true};
+}
+
+}  // namespace basal_detail
+
 // `mass` in kg, (vx, vy) the centre velocity, (cx, cy) the resultant contact force.
 inline BasalOutcome apply_basal(const BasalLaw& law, double mass, double vx, double vy,
                                 double cx, double cy) {
   const double speed2 = vx * vx + vy * vy;
   const double v_t = law.threshold_speed;
-  if (speed2 > v_t * v_t) {
-    const double s = law.dynamic_force * mass / std::sqrt(speed2);
-    return {cx - s * vx, cy - s * vy, false};
-  }
+  if (speed2 > v_t * v_t) return basal_detail::sliding(law, mass, vx, vy, cx, cy);
+  if (law.rule != BasalRule::kCoulomb) return basal_detail::stopped(law, mass, vx, vy, cx, cy);
   const double limit = law.static_force * mass;
   const double c2 = cx * cx + cy * cy;
-  if (law.rule != BasalRule::kCoulomb) {
-    // Static friction -mu_s m g u/|u| against the velocity u; at u = 0 exactly, against the
-    // contact force (the motion it would start); none without either.
-    if (speed2 > 0.0) {
-      const double s = limit / std::sqrt(speed2);
-      return {cx - s * vx, cy - s * vy, true};
-    }
-    if (c2 == 0.0) return {cx, cy, true};
-    const double s = limit / std::sqrt(c2);
-    return {cx - s * cx, cy - s * cy, true};
-  }
   if (c2 <= limit * limit) return {0.0, 0.0, true};
   const double s = limit / std::sqrt(c2);
   return {cx - s * cx, cy - s * cy, false};
+}
+
+// Where the straight path from velocity p to velocity u first comes within v' of zero, for
+// |p| > v' (the path enters the disc |w| <= v' at most once from outside): true and that
+// point in (ex, ey), or false when the whole path stays outside.
+inline bool threshold_entry(double px, double py, double ux, double uy, double v_t, double& ex, double& ey) {
+  const double dx = ux - px, dy = uy - py;
+  const double a = dx * dx + dy * dy;
+  if (a == 0.0) return false;
+  // |p + s d|^2 = v'^2: a s^2 + 2 b s + c = 0, c > 0; the path enters at the smaller root.
+  const double b = px * dx + py * dy;
+  const double c = px * px + py * py - v_t * v_t;
+  const double disc = b * b - a * c;
+  if (b >= 0.0 || disc < 0.0) return false;
+  const double s = c / (-b + std::sqrt(disc));  // the smaller root, without cancellation
+  if (s > 1.0) return false;
+  ex = px + s * dx;
+  ey = py + s * dy;
+  return true;
+}
+
+// The outcome of "creep" along the path: the basal outcome, and for a grain that breaks out
+// of creep on this step, the velocity it ends the step with.
+struct CreepPathOutcome {
+  BasalOutcome basal;
+  bool broke_out;
+  double end_vx, end_vy;  // m/s, when broke_out
+};
+
+// "creep" along the path (BasalLaw::along_path) on a step of length dt: (vx, vy) this step's
+// half-step velocity, (px, py) the last step's, `was_stopped` whether the grain was stopped on
+// the last step (then (vx, vy) is the creep velocity that step gave it). A grain whose
+// velocity is below v', or whose path over the step came below it, is stopped with static
+// friction against the velocity it had there, unless the creep velocity (F_c + F_b) t_c / m it
+// would then get exceeds v': then it slides, with dynamic friction. A stopped grain that so
+// breaks out crossed v' within the step, at the fraction theta of it where its creep speed,
+// linear between the last step's and this one's, reached v': it ends the step at v' along
+// its creep plus (1 - theta) dt of the sliding acceleration, not at the creep speed it had.
+inline CreepPathOutcome apply_creep_along_path(const BasalLaw& law, double mass, double vx, double vy, double px,
+                                               double py, bool was_stopped, double cx, double cy, double dt) {
+  const double v_t = law.threshold_speed;
+  const double speed2 = vx * vx + vy * vy;
+  double ex = vx, ey = vy;
+  if (speed2 > v_t * v_t && !(px * px + py * py > v_t * v_t && threshold_entry(px, py, vx, vy, v_t, ex, ey)))
+    return {basal_detail::sliding(law, mass, vx, vy, cx, cy), false, 0.0, 0.0};
+  const BasalOutcome stop = basal_detail::stopped(law, mass, ex, ey, cx, cy);
+  const double stop_force = std::sqrt(stop.fx * stop.fx + stop.fy * stop.fy);
+  const double creep_speed = law.creep_time * stop_force / mass;
+  if (creep_speed <= v_t) return {stop, false, 0.0, 0.0};
+  const BasalOutcome slide = speed2 > 0.0 ? basal_detail::sliding(law, mass, vx, vy, cx, cy)
+                                          : basal_detail::sliding(law, mass, cx, cy, cx, cy);  // from rest
+  if (!was_stopped) return {slide, false, 0.0, 0.0};
+  const double last = std::sqrt(speed2);
+  const double theta = std::clamp((v_t - last) / (creep_speed - last), 0.0, 1.0);
+  const double along = v_t / stop_force, late = (1.0 - theta) * dt / mass;
+  return {slide, true, along * stop.fx + late * slide.fx, along * stop.fy + late * slide.fy};
 }
 
 }  // namespace chainscope::sim

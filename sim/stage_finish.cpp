@@ -8,6 +8,21 @@ namespace chainscope::sim {
 
 namespace {
 
+// "creep" along the path for grain k: the last step's half-step velocity is this one's less
+// the kicks of the last step's force, dt F / m (still in gfx, gfy), unless the grain was
+// stopped on the last step (then its velocity was reset, and there is no path).
+CreepPathOutcome creep_along_path(const BasalLaw& basal, std::int64_t k, double cx, double cy,
+                                  const std::uint8_t* __restrict held, const double* __restrict vx,
+                                  const double* __restrict vy, const double* __restrict gfx,
+                                  const double* __restrict gfy, const double* __restrict im,
+                                  const double* __restrict mass, double dt) {
+  const double ux = vx[k], uy = vy[k];
+  const bool was_stopped = held[k] != 0;
+  const double px = was_stopped ? ux : ux - dt * gfx[k] * im[k];
+  const double py = was_stopped ? uy : uy - dt * gfy[k] * im[k];
+  return apply_creep_along_path(basal, mass[k], ux, uy, px, py, was_stopped, cx, cy, dt);
+}
+
 // One piece of a finish range, walked down when Down. Sleep: speed.sleep (the stillness
 // test); BasalWork: the basal rule is evaluated (on, or its skip turned off). Each
 // combination is its own loop, so that one without sleeping or basal work keeps no state
@@ -105,8 +120,19 @@ std::int64_t finish_piece(WorldState& s, std::int64_t begin, std::int64_t end, d
     }
     torque[k] = tq;
     bool held = false;
+    bool broke_out = false;  // "creep" along the path: out of creep on this step
+    double end_vx = 0.0, end_vy = 0.0;
     if constexpr (BasalWork) {
-      const BasalOutcome o = apply_basal(basal, mass[k], vx[k], vy[k], fx, fy);
+      BasalOutcome o;
+      if (basal.along_path) {
+        const CreepPathOutcome c = creep_along_path(basal, k, fx, fy, held_flag, vx, vy, gfx, gfy, im, mass, s.dt);
+        o = c.basal;
+        broke_out = c.broke_out;
+        end_vx = c.end_vx;
+        end_vy = c.end_vy;
+      } else {
+        o = apply_basal(basal, mass[k], vx[k], vy[k], fx, fy);
+      }
       fx = o.fx;
       fy = o.fy;
       held = basal_on && o.held;
@@ -121,6 +147,9 @@ std::int64_t finish_piece(WorldState& s, std::int64_t begin, std::int64_t end, d
       vy[k] = 0.0;
       vx[k] += stop_kick * fx * im[k];
       vy[k] += stop_kick * fy * im[k];
+    } else if (broke_out) {
+      vx[k] = end_vx;
+      vy[k] = end_vy;
     } else {
       vx[k] += h * fx * im[k];
       vy[k] += h * fy * im[k];

@@ -25,6 +25,13 @@ enum class BasalRule { kCoulomb, kStop, kCreep };
 inline constexpr std::array<std::string_view, 3> kBasalRuleNames{"coulomb", "stop", "creep"};  // in enum order
 inline std::string_view basal_rule_name(BasalRule r) { return kBasalRuleNames[static_cast<std::size_t>(r)]; }
 
+// How "creep" finds a grain below v' (docs/physics.md, section 6.3): "step" tests each step's
+// half-step velocity and stops every grain found below v', as "stop" does; "path" follows the
+// velocity along the step and stops a grain only while the creep velocity it would get
+// stays at or below v', so that the rule does not depend on the time step.
+enum class CreepCrossing { kStep, kPath };
+inline constexpr std::array<std::string_view, 2> kCreepCrossingNames{"step", "path"};  // in enum order
+
 // How the intruder is driven along its path (docs/physics.md, section 1): "speed" moves it at
 // V0 whatever resists (kinematic); "spring" pulls it by a spring whose far end moves at V0;
 // "force" pushes it with a constant force. Driven by a spring or a force it is a body of its
@@ -94,6 +101,7 @@ struct Scene {
     double scale{};
     BasalRule rule{};
     double creep_time{};
+    CreepCrossing creep_crossing{};
   } basal;
 
   struct Run {

@@ -193,6 +193,12 @@ const std::vector<SceneKey>& scene_keys() {
        .unit = "s",
        .help = "t_c of \"creep\": a grain below v' moves at (F_c + F_b) t_c / m",
        .comment = "s, \"creep\": a grain below v' moves at (F_c + F_b) creep_time / m"},
+      {.kind = Choice<CreepCrossing>{KEY(basal.creep_crossing), CreepCrossing::kStep, kCreepCrossingNames},
+       .help = "how \"creep\" finds a grain below v' (`docs/physics.md`, section 6.3)",
+       .more = "\"step\" tests each step's half-step velocity and stops every grain below v', as \"stop\" does; "
+               "\"path\" follows the velocity along the step and stops a grain only while its creep velocity stays "
+               "at or below v', and starts a break-out at v' from the moment within the step the creep speed reached it",
+       .comment = "\"creep\": \"step\" (as \"stop\") or \"path\" (along the step's velocity)"},
 
       {.kind = NumberOrWord{KEY(run.dt), 3.2e-6, "auto", "a safety factor times the smallest Rayleigh time"},
        .unit = "s",
