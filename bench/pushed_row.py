@@ -1,0 +1,96 @@
+#!/usr/bin/python3
+"""Time-step convergence of the basal rules on a row of grains pushed by the intruder.
+
+Ten 4 mm grains in a touching row along y = 0 of a 60 x 20 mm cell, pushed from the left by
+the intruder at 10 mm/s: each grain is launched out of its rest by the one behind, slides,
+and is stopped again, over and over, with no randomness anywhere. For each rule (and each
+creep crossing) the script runs the row at a ladder of time steps and prints, at a few
+times, the largest difference of any grain's x from the run at the finest step
+(docs/validation.md, section 3). Needs h5py (Debian: python3-h5py).
+
+    python3 bench/pushed_row.py [CHAINSCOPE] [-o TABLE.csv]
+"""
+import argparse
+import csv
+import os
+import subprocess
+import sys
+import tempfile
+
+import h5py
+import numpy as np
+
+SCENE = """[cell]
+width = 0.060
+height = 0.020
+[grains]
+file = "row.csv"
+[intruder]
+start = [-0.020, 0.0]
+end = [0.0, 0.0]
+speed = 0.010
+[speed]
+sleep = false
+[run]
+duration = 0.05
+frame_interval = 0.0001
+"""
+
+VARIANTS = [("coulomb", []), ("creep, step", ["basal.creep_crossing=step"]),
+            ("creep, path", ["basal.creep_crossing=path"])]
+RULE = {"coulomb": "coulomb", "creep, step": "creep", "creep, path": "creep"}
+REFERENCE_DT = "4e-7"
+LADDER = ["8e-7", "1.6e-6", "3.2e-6", "6.4e-6", "1.28e-5", "auto"]
+TIMES = [0.005, 0.010, 0.015, 0.019, 0.030, 0.045]
+
+
+def run(binary, work, variant, dt):
+    out = os.path.join(work, f"{variant.replace(', ', '-')}-{dt}.h5")
+    sets = [f"basal.rule={RULE[variant]}", f"run.dt={dt}"] + dict(VARIANTS)[variant]
+    cmd = [binary, "simulate", os.path.join(work, "row.toml"), "-o", out]
+    for s in sets:
+        cmd += ["--set", s]
+    done = subprocess.run(cmd, capture_output=True, text=True)
+    if done.returncode != 0:
+        sys.exit(f"pushed_row.py: {' '.join(cmd)} failed (exit {done.returncode}):\n{done.stderr}")
+    with h5py.File(out, "r") as f:
+        t = f["frames/time"][:]
+        x = f["frames/position"][:, :10, 0]
+    return np.array([[np.interp(tt, t, x[:, g]) for g in range(10)] for tt in TIMES])
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("chainscope", nargs="?", default="build/release/chainscope")
+    parser.add_argument("-o", "--output", help="CSV of the table")
+    args = parser.parse_args()
+    if not os.access(args.chainscope, os.X_OK):
+        sys.exit(f"pushed_row.py: no chainscope binary at {args.chainscope} (build it, or name it)")
+    rows = []
+    with tempfile.TemporaryDirectory() as work:
+        with open(os.path.join(work, "row.toml"), "w") as f:
+            f.write(SCENE)
+        with open(os.path.join(work, "row.csv"), "w") as f:
+            f.write("x,y,r\n")
+            for k in range(10):
+                f.write(f"{-0.010 + 0.004 * k:.6f},0.0,0.002\n")
+        for variant, _ in VARIANTS:
+            ref = run(args.chainscope, work, variant, REFERENCE_DT)
+            for dt in LADDER:
+                x = run(args.chainscope, work, variant, dt)
+                rows.append([variant, dt] + [float(np.abs(x[i] - ref[i]).max()) for i in range(len(TIMES))])
+    header = ["variant", "dt"] + [f"dx_um_t{t}" for t in TIMES]
+    print(f"largest |x - x(dt = {REFERENCE_DT} s)| of the ten grains, um, at t (s) =")
+    print(f"{'variant':12s} {'dt':>8s} " + " ".join(f"{t:>8g}" for t in TIMES))
+    for r in rows:
+        print(f"{r[0]:12s} {r[1]:>8s} " + " ".join(f"{v * 1e6:8.3f}" for v in r[2:]))
+    if args.output:
+        with open(args.output, "w", newline="") as f:
+            w = csv.writer(f)
+            w.writerow(header)
+            for r in rows:
+                w.writerow(r[:2] + [f"{v * 1e6:.4f}" for v in r[2:]])
+
+
+if __name__ == "__main__":
+    main()
