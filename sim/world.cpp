@@ -36,7 +36,8 @@ World::World(const Scene& scene, const std::vector<GrainInit>& grains, double dt
   s_.basal.threshold_speed = scene.basal.threshold_speed;
   s_.basal.rule = scene.basal.rule;
   s_.basal.creep_time = scene.basal.rule == BasalRule::kStop ? dt : scene.basal.creep_time;
-  s_.basal.along_path = scene.basal.rule == BasalRule::kCreep && scene.basal.creep_crossing == CreepCrossing::kPath;
+  s_.basal.along_path =
+      s_.basal.enabled() && scene.basal.rule == BasalRule::kCreep && scene.basal.creep_crossing == CreepCrossing::kPath;
   s_.max_overlap = scene.run.max_overlap;
   s_.speed = scene.speed;
   s_.grain_grain.frictionless_skip = s_.grain_wall.frictionless_skip = s_.grain_intruder.frictionless_skip =

@@ -152,6 +152,15 @@ TEST_F(RunState, RestoredWorldWithASpringDrivenIntruderStepsOnToTheLastBit) {
   expect_checkpoint_continues(scene, dir_);
 }
 
+// "creep" along the path reads the last step's force and whether the grain was stopped
+// (docs/physics.md, section 6.3): both cross the checkpoint.
+TEST_F(RunState, RestoredWorldUnderCreepAlongThePathStepsOnToTheLastBit) {
+  Scene scene = checkpoint_scene();
+  scene.basal.rule = sim::BasalRule::kCreep;
+  scene.basal.creep_crossing = sim::CreepCrossing::kPath;
+  expect_checkpoint_continues(scene, dir_);
+}
+
 TEST_F(RunState, AFileThatIsNotAStateFileIsRefusedByName) {
   const fs::path missing = dir_ / "none.state";
   try {
