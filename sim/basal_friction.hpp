@@ -99,38 +99,47 @@ inline bool threshold_entry(double px, double py, double ux, double uy, double v
 // The outcome of "creep" along the path: the basal outcome, and for a grain that breaks out
 // of creep on this step, the velocity it ends the step with.
 struct CreepPathOutcome {
-  BasalOutcome basal;
+  double fx, fy;  // as BasalOutcome
+  bool held;
   bool broke_out;
   double end_vx, end_vy;  // m/s, when broke_out
 };
 
+inline CreepPathOutcome with_basal(const BasalOutcome& o) { return {o.fx, o.fy, o.held, false, 0.0, 0.0}; }
+
 // "creep" along the path (BasalLaw::along_path) on a step of length dt: (vx, vy) this step's
-// half-step velocity, (px, py) the last step's, `was_stopped` whether the grain was stopped on
-// the last step (then (vx, vy) is the creep velocity that step gave it). A grain whose
+// half-step velocity, (kx, ky) the kicks of the last step's force since the last step's
+// half-step velocity, dt F / m, `was_stopped` whether the grain was stopped on the last step
+// (then its velocity was reset: (vx, vy) is the creep velocity that step gave it, and there
+// is no path). A grain whose
 // velocity is below v', or whose path over the step came below it, is stopped with static
 // friction against the velocity it had there, unless the creep velocity (F_c + F_b) t_c / m it
 // would then get exceeds v': then it slides, with dynamic friction. A stopped grain that so
 // breaks out crossed v' within the step, at the fraction theta of it where its creep speed,
 // linear between the last step's and this one's, reached v': it ends the step at v' along
 // its creep plus (1 - theta) dt of the sliding acceleration, not at the creep speed it had.
-inline CreepPathOutcome apply_creep_along_path(const BasalLaw& law, double mass, double vx, double vy, double px,
-                                               double py, bool was_stopped, double cx, double cy, double dt) {
+[[gnu::always_inline]] inline CreepPathOutcome apply_creep_along_path(const BasalLaw& law, double mass, double vx,
+                                                                      double vy, double kx, double ky, bool was_stopped,
+                                                                      double cx, double cy, double dt) {
   const double v_t = law.threshold_speed;
   const double speed2 = vx * vx + vy * vy;
   double ex = vx, ey = vy;
-  if (speed2 > v_t * v_t && !(px * px + py * py > v_t * v_t && threshold_entry(px, py, vx, vy, v_t, ex, ey)))
-    return {basal_detail::sliding(law, mass, vx, vy, cx, cy), false, 0.0, 0.0};
+  if (speed2 > v_t * v_t) {
+    const double px = vx - kx, py = vy - ky;  // the last step's half-step velocity
+    if (was_stopped || !(px * px + py * py > v_t * v_t && threshold_entry(px, py, vx, vy, v_t, ex, ey)))
+      return with_basal(basal_detail::sliding(law, mass, vx, vy, cx, cy));
+  }
   const BasalOutcome stop = basal_detail::stopped(law, mass, ex, ey, cx, cy);
   const double stop_force = std::sqrt(stop.fx * stop.fx + stop.fy * stop.fy);
   const double creep_speed = law.creep_time * stop_force / mass;
-  if (creep_speed <= v_t) return {stop, false, 0.0, 0.0};
+  if (creep_speed <= v_t) return with_basal(stop);
   const BasalOutcome slide = speed2 > 0.0 ? basal_detail::sliding(law, mass, vx, vy, cx, cy)
                                           : basal_detail::sliding(law, mass, cx, cy, cx, cy);  // from rest
-  if (!was_stopped) return {slide, false, 0.0, 0.0};
+  if (!was_stopped) return with_basal(slide);
   const double last = std::sqrt(speed2);
   const double theta = std::clamp((v_t - last) / (creep_speed - last), 0.0, 1.0);
   const double along = v_t / stop_force, late = (1.0 - theta) * dt / mass;
-  return {slide, true, along * stop.fx + late * slide.fx, along * stop.fy + late * slide.fy};
+  return {slide.fx, slide.fy, false, true, along * stop.fx + late * slide.fx, along * stop.fy + late * slide.fy};
 }
 
 }  // namespace chainscope::sim

@@ -8,26 +8,25 @@ namespace chainscope::sim {
 
 namespace {
 
-// "creep" along the path for grain k: the last step's half-step velocity is this one's less
-// the kicks of the last step's force, dt F / m (still in gfx, gfy), unless the grain was
-// stopped on the last step (then its velocity was reset, and there is no path).
-CreepPathOutcome creep_along_path(const BasalLaw& basal, std::int64_t k, double cx, double cy,
-                                  const std::uint8_t* __restrict held, const double* __restrict vx,
-                                  const double* __restrict vy, const double* __restrict gfx,
-                                  const double* __restrict gfy, const double* __restrict im,
-                                  const double* __restrict mass, double dt) {
-  const double ux = vx[k], uy = vy[k];
-  const bool was_stopped = held[k] != 0;
-  const double px = was_stopped ? ux : ux - dt * gfx[k] * im[k];
-  const double py = was_stopped ? uy : uy - dt * gfy[k] * im[k];
-  return apply_creep_along_path(basal, mass[k], ux, uy, px, py, was_stopped, cx, cy, dt);
+// "creep" along the path for grain k: the kicks since the last step's half-step velocity
+// are those of the last step's force, dt F / m (still in gfx, gfy).
+[[gnu::always_inline]] inline CreepPathOutcome creep_along_path(const BasalLaw& basal, std::int64_t k, double cx,
+                                                                double cy, const std::uint8_t* __restrict held,
+                                                                const double* __restrict vx,
+                                                                const double* __restrict vy,
+                                                                const double* __restrict gfx,
+                                                                const double* __restrict gfy,
+                                                                const double* __restrict im,
+                                                                const double* __restrict mass, double dt) {
+  return apply_creep_along_path(basal, mass[k], vx[k], vy[k], dt * gfx[k] * im[k], dt * gfy[k] * im[k], held[k] != 0,
+                                cx, cy, dt);
 }
 
 // One piece of a finish range, walked down when Down. Sleep: speed.sleep (the stillness
-// test); BasalWork: the basal rule is evaluated (on, or its skip turned off). Each
-// combination is its own loop, so that one without sleeping or basal work keeps no state
-// of theirs live.
-template <bool All, bool Down, bool Sleep, bool BasalWork>
+// test); BasalWork: the basal rule is evaluated (on, or its skip turned off); Path: it is
+// "creep" along the path (BasalLaw::along_path). Each combination is its own loop, so that
+// one without sleeping, basal work or the path keeps no state of theirs live.
+template <bool All, bool Down, bool Sleep, bool BasalWork, bool Path>
 std::int64_t finish_piece(WorldState& s, std::int64_t begin, std::int64_t end, double h, std::int64_t& woke) {
   GrainStore& g = s.grains;
   const GrainPairs& p = s.neighbours.pairs();
@@ -123,19 +122,20 @@ std::int64_t finish_piece(WorldState& s, std::int64_t begin, std::int64_t end, d
     bool broke_out = false;  // "creep" along the path: out of creep on this step
     double end_vx = 0.0, end_vy = 0.0;
     if constexpr (BasalWork) {
-      BasalOutcome o;
-      if (basal.along_path) {
+      if constexpr (Path) {
         const CreepPathOutcome c = creep_along_path(basal, k, fx, fy, held_flag, vx, vy, gfx, gfy, im, mass, s.dt);
-        o = c.basal;
+        fx = c.fx;
+        fy = c.fy;
+        held = c.held;  // the path is followed only with basal friction on
         broke_out = c.broke_out;
         end_vx = c.end_vx;
         end_vy = c.end_vy;
       } else {
-        o = apply_basal(basal, mass[k], vx[k], vy[k], fx, fy);
+        const BasalOutcome o = apply_basal(basal, mass[k], vx[k], vy[k], fx, fy);
+        fx = o.fx;
+        fy = o.fy;
+        held = basal_on && o.held;
       }
-      fx = o.fx;
-      fy = o.fy;
-      held = basal_on && o.held;
     }
     gfx[k] = fx;
     gfy[k] = fy;
@@ -147,7 +147,7 @@ std::int64_t finish_piece(WorldState& s, std::int64_t begin, std::int64_t end, d
       vy[k] = 0.0;
       vx[k] += stop_kick * fx * im[k];
       vy[k] += stop_kick * fy * im[k];
-    } else if (broke_out) {
+    } else if (Path && broke_out) {
       vx[k] = end_vx;
       vy[k] = end_vy;
     } else {
@@ -172,13 +172,13 @@ std::int64_t finish_piece(WorldState& s, std::int64_t begin, std::int64_t end, d
   return bad;
 }
 
-template <bool All, bool Sleep, bool BasalWork>
+template <bool All, bool Sleep, bool BasalWork, bool Path>
 std::int64_t finish_walk(WorldState& s, int tid, int threads, std::int64_t begin, std::int64_t end, double h,
                          std::int64_t& woke) {
   std::int64_t bad = std::numeric_limits<std::int64_t>::max();
   WorkSplit::walk(tid, threads, begin, end, [&](std::int64_t b, std::int64_t e, bool down) {
-    bad = std::min(bad, down ? finish_piece<All, true, Sleep, BasalWork>(s, b, e, h, woke)
-                             : finish_piece<All, false, Sleep, BasalWork>(s, b, e, h, woke));
+    bad = std::min(bad, down ? finish_piece<All, true, Sleep, BasalWork, Path>(s, b, e, h, woke)
+                             : finish_piece<All, false, Sleep, BasalWork, Path>(s, b, e, h, woke));
   });
   return bad;
 }
@@ -190,11 +190,15 @@ std::int64_t finish_range(WorldState& s, int tid, int threads, std::int64_t begi
                           std::int64_t& woke) {
   const bool sleep = s.speed.sleep;
   const bool basal_work = s.basal.enabled() || !s.speed.basal_skip;
-  if (sleep)
-    return basal_work ? finish_walk<All, true, true>(s, tid, threads, begin, end, h, woke)
-                      : finish_walk<All, true, false>(s, tid, threads, begin, end, h, woke);
-  return basal_work ? finish_walk<All, false, true>(s, tid, threads, begin, end, h, woke)
-                    : finish_walk<All, false, false>(s, tid, threads, begin, end, h, woke);
+  const bool path = s.basal.along_path;  // only with basal friction on
+  if (sleep) {
+    if (path) return finish_walk<All, true, true, true>(s, tid, threads, begin, end, h, woke);
+    return basal_work ? finish_walk<All, true, true, false>(s, tid, threads, begin, end, h, woke)
+                      : finish_walk<All, true, false, false>(s, tid, threads, begin, end, h, woke);
+  }
+  if (path) return finish_walk<All, false, true, true>(s, tid, threads, begin, end, h, woke);
+  return basal_work ? finish_walk<All, false, true, false>(s, tid, threads, begin, end, h, woke)
+                    : finish_walk<All, false, false, false>(s, tid, threads, begin, end, h, woke);
 }
 
 template std::int64_t finish_range<true>(WorldState&, int, int, std::int64_t, std::int64_t, double, std::int64_t&);

@@ -46,31 +46,31 @@ TEST(CreepPath, ThresholdEntryIsWhereThePathFirstReachesVPrime) {
   EXPECT_FALSE(sim::threshold_entry(3 * kVt, 0.0, 3 * kVt, 0.0, kVt, ex, ey));
 }
 
-// A grain whose velocity swings from +2 v' to -2 v' within the step (a bounce) is below v'
-// on the way. Under a load whose creep speed stays below v' it is stopped there, with static
+// A grain whose velocity swings from +2 v' to -2 v' within the step (a bounce: the last
+// step's kicks were -4 v') is below v' on the way. Under a load whose creep speed stays below v' it is stopped there, with static
 // friction against the velocity it had when it came below v' (+x); under a load that would
 // creep faster than v' it slides on, with dynamic friction against its velocity now (-x).
 TEST(CreepPath, ABounceThroughZeroIsStoppedUnlessItsLoadWouldDriveItPastVPrime) {
   const sim::BasalLaw law = path_law();
   const double m = 5e-5, dt = 4 * kTc;
   const double weak = -0.5 * m * kVt / kTc;  // creep speed (|F| + mu_s m g) t_c / m < v'
-  sim::CreepPathOutcome o = sim::apply_creep_along_path(law, m, -2 * kVt, 0.0, 2 * kVt, 0.0, false, weak, 0.0, dt);
-  EXPECT_TRUE(o.basal.held);
+  sim::CreepPathOutcome o = sim::apply_creep_along_path(law, m, -2 * kVt, 0.0, -4 * kVt, 0.0, false, weak, 0.0, dt);
+  EXPECT_TRUE(o.held);
   EXPECT_FALSE(o.broke_out);
-  EXPECT_REL(o.basal.fx, weak - kMuS * kG * m, 1e-12);
-  EXPECT_EQ(o.basal.fy, 0.0);
+  EXPECT_REL(o.fx, weak - kMuS * kG * m, 1e-12);
+  EXPECT_EQ(o.fy, 0.0);
   // "step" sees only the end of the path, -2 v', and lets it slide.
   EXPECT_FALSE(sim::apply_basal(law, m, -2 * kVt, 0.0, weak, 0.0).held);
 
   const double strong = -3.0 * m * kVt / kTc;
-  o = sim::apply_creep_along_path(law, m, -2 * kVt, 0.0, 2 * kVt, 0.0, false, strong, 0.0, dt);
-  EXPECT_FALSE(o.basal.held);
+  o = sim::apply_creep_along_path(law, m, -2 * kVt, 0.0, -4 * kVt, 0.0, false, strong, 0.0, dt);
+  EXPECT_FALSE(o.held);
   EXPECT_FALSE(o.broke_out);
-  EXPECT_REL(o.basal.fx, strong + kMuD * kG * m, 1e-12);
+  EXPECT_REL(o.fx, strong + kMuD * kG * m, 1e-12);
   // A path that stays outside v' slides as under every rule.
-  o = sim::apply_creep_along_path(law, m, -2 * kVt, 2 * kVt, 2 * kVt, 2 * kVt, false, weak, 0.0, dt);
-  EXPECT_FALSE(o.basal.held);
-  EXPECT_REL(o.basal.fx, weak + kMuD * kG * m / std::sqrt(2.0), 1e-12);
+  o = sim::apply_creep_along_path(law, m, -2 * kVt, 2 * kVt, -4 * kVt, 0.0, false, weak, 0.0, dt);
+  EXPECT_FALSE(o.held);
+  EXPECT_REL(o.fx, weak + kMuD * kG * m / std::sqrt(2.0), 1e-12);
 }
 
 // A grain stopped on the last step at creep speed 0.4 v' whose load now gives 1.4 v' crossed
@@ -82,11 +82,11 @@ TEST(CreepPath, BreakingOutEndsTheStepAtVPrimePlusTheSlideSinceTheCrossing) {
   const double limit = kMuS * kG * m;
   const double f = limit + 1.4 * m * kVt / kTc;  // stop force 1.4 m v' / t_c
   const sim::CreepPathOutcome o =
-      sim::apply_creep_along_path(law, m, 0.4 * kVt, 0.0, 0.4 * kVt, 0.0, true, f, 0.0, dt);
+      sim::apply_creep_along_path(law, m, 0.4 * kVt, 0.0, 0.0, 0.0, true, f, 0.0, dt);
   ASSERT_TRUE(o.broke_out);
-  EXPECT_FALSE(o.basal.held);
+  EXPECT_FALSE(o.held);
   const double slide = f - kMuD * kG * m;
-  EXPECT_REL(o.basal.fx, slide, 1e-12);
+  EXPECT_REL(o.fx, slide, 1e-12);
   EXPECT_REL(o.end_vx, kVt + 0.4 * dt * slide / m, 1e-12);
   EXPECT_EQ(o.end_vy, 0.0);
   // From rest (the first step of a run), the creep speed 0 to 1.4 v': theta = 1/1.4.
