@@ -27,8 +27,9 @@ inline std::string_view basal_rule_name(BasalRule r) { return kBasalRuleNames[st
 
 // How "creep" finds a grain below v' (docs/physics.md, section 6.3): "step" tests each step's
 // half-step velocity and stops every grain found below v', as "stop" does; "path" follows the
-// velocity along the step and stops a grain only while the creep velocity it would get
-// stays at or below v', so that the rule does not depend on the time step.
+// velocity along the step, stops a grain only while the creep velocity it would get stays
+// at or below v', and times a break-out within the step: the time step no longer decides
+// when a grain is stopped or breaks out.
 enum class CreepCrossing { kStep, kPath };
 inline constexpr std::array<std::string_view, 2> kCreepCrossingNames{"step", "path"};  // in enum order
 

@@ -136,7 +136,8 @@ struct MaterialNumber {
 
 // A new enum or member type of a key is a new alternative here.
 using KeyKind = std::variant<Number, NumberOrWord, Integer<int>, Integer<std::uint64_t>, Flag, Text, MaterialName,
-                             Choice<BasalRule>, Choice<IntruderDrive>, Choice<CreepCrossing>, Pair<std::array<double, 2>>, Pair<Eigen::Vector2d>, MaterialNumber>;
+                             Choice<BasalRule>, Choice<IntruderDrive>, Choice<CreepCrossing>, Pair<std::array<double, 2>>,
+                             Pair<Eigen::Vector2d>, MaterialNumber>;
 
 // A check against other keys, made once every key is read: what it allows in words, and the
 // problem with the scene's value ("" when there is none).
