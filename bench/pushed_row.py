@@ -62,10 +62,14 @@ def run(binary, work, variant, dt):
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("chainscope", nargs="?", default="build/release/chainscope")
-    parser.add_argument("-o", "--output", help="CSV of the table")
+    parser.add_argument("-o", "--output", help="CSV of the table (a new file)")
     args = parser.parse_args()
     if not os.access(args.chainscope, os.X_OK):
         sys.exit(f"pushed_row.py: no chainscope binary at {args.chainscope} (build it, or name it)")
+    if args.output and os.path.exists(args.output):
+        sys.exit(f"pushed_row.py: -o {args.output}: exists; give a new file name")
+    if args.output and not os.path.isdir(os.path.dirname(os.path.abspath(args.output))):
+        sys.exit(f"pushed_row.py: -o {args.output}: no such folder")
     rows = []
     with tempfile.TemporaryDirectory() as work:
         with open(os.path.join(work, "row.toml"), "w") as f:

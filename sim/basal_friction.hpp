@@ -97,7 +97,8 @@ inline bool threshold_entry(double px, double py, double ux, double uy, double v
 }
 
 // The outcome of "creep" along the path: the basal outcome, and for a grain that breaks out
-// of creep on this step, the velocity it ends the step with.
+// of creep on this step, the velocity it ends the step with. Flat, not a BasalOutcome member:
+// a nested struct copied through the stack in the finish loop stalled its loads.
 struct CreepPathOutcome {
   double fx, fy;  // as BasalOutcome
   bool held;

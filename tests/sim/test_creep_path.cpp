@@ -173,9 +173,9 @@ double largest_difference(const std::vector<double>& a, const std::vector<double
 
 // The row at 4 t_c against t_c: "path" moves it the same to within 2 um (1.4 um, where the
 // grains have moved by up to 0.3 mm), "step" differs by more than 5 um (9.6 um): it misses
-// grains that come below v' between two steps, stops grains whose load drives them straight
-// out again, and starts a break-out from the creep speed at the step's end, not from v' at
-// the moment within the step when the creep speed reached it.
+// grains that come below v' between two steps and stops grains whose load drives them
+// straight out again. (The break-out timing is held by its own test above; this row does not
+// tell it apart.)
 TEST(CreepPath, APushedRowMovesTheSameAtFourTimesTheCreepTime) {
   const std::vector<double> path = pushed_row(sim::CreepCrossing::kPath, kTc);
   std::vector<double> start;
