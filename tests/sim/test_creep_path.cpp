@@ -144,8 +144,8 @@ namespace {
 
 // Ten grains of 4 mm in a touching row, pushed from the left by the intruder at 10 mm/s:
 // each is launched out of creep by the one behind, slides, and is caught again, many times
-// over. Returns the grains' x after 0.0192 s at time step dt.
-std::vector<double> pushed_row(sim::CreepCrossing crossing, double dt) {
+// over. Returns the grains' x at each of `times` (s), at time step dt.
+std::vector<std::vector<double>> pushed_row(sim::CreepCrossing crossing, double dt, const std::vector<double>& times) {
   sim::Scene s = path_scene(crossing);
   s.cell.width = 0.060;
   s.cell.height = 0.020;
@@ -158,10 +158,17 @@ std::vector<double> pushed_row(sim::CreepCrossing crossing, double dt) {
   sim::World w(s, row, dt);
   w.set_intruder_moving(true);
   w.initialize(true);
-  const auto steps = static_cast<long>(std::lround(0.0192 / dt));
-  for (long k = 0; k < steps; ++k) w.step(false);
-  return {w.grains().x.begin(), w.grains().x.begin() + 10};
+  std::vector<std::vector<double>> x;
+  long done = 0;
+  for (const double t : times) {
+    for (const long steps = std::lround(t / dt); done < steps; ++done) w.step(false);
+    x.emplace_back(w.grains().x.begin(), w.grains().x.begin() + 10);
+  }
+  return x;
 }
+
+// The row's x after 0.0192 s.
+std::vector<double> pushed_row(sim::CreepCrossing crossing, double dt) { return pushed_row(crossing, dt, {0.0192}).front(); }
 
 double largest_difference(const std::vector<double>& a, const std::vector<double>& b) {
   double d = 0.0;
@@ -174,8 +181,7 @@ double largest_difference(const std::vector<double>& a, const std::vector<double
 // The row at 4 t_c against t_c: "path" moves it the same to within 2 um (1.4 um, where the
 // grains have moved by up to 0.3 mm), "step" differs by more than 5 um (9.6 um): it misses
 // grains that come below v' between two steps and stops grains whose load drives them
-// straight out again. (The break-out timing is held by its own test above; this row does not
-// tell it apart.)
+// straight out again. (This row does not tell the break-out timing apart; the next test does.)
 TEST(CreepPath, APushedRowMovesTheSameAtFourTimesTheCreepTime) {
   const std::vector<double> path = pushed_row(sim::CreepCrossing::kPath, kTc);
   std::vector<double> start;
@@ -186,4 +192,29 @@ TEST(CreepPath, APushedRowMovesTheSameAtFourTimesTheCreepTime) {
                                            pushed_row(sim::CreepCrossing::kStep, 4 * kTc));
   EXPECT_LT(d_path, 2e-6);
   EXPECT_GT(d_step, 5e-6);
+}
+
+// Against the row at t_c / 16, the error of "path" at t_c, 2 t_c and 4 t_c doubles with each
+// doubling of dt, at two times (0.0192 s and 0.03 s): first order, as the velocity update
+// is. Measured: 0.41, 0.82, 1.79 um and 0.88, 1.77, 3.82 um (ratios 2.0-2.2). Without the
+// break-out timing (a grain that breaks out ends the step with the normal half kick) the
+// errors are 0.35, 0.74, 0.74 um and 0.76, 1.59, 2.06 um (ratios 1.0-2.1): smaller at some
+// rungs, but the break-outs' late starts do not shrink with dt, and by 0.045 s the row at
+// 4 t_c is a different run (176 um; with the timing 5.4 um).
+TEST(CreepPath, APushedRowConvergesAtFirstOrderInTheTimeStep) {
+  const std::vector<double> times = {0.0192, 0.030};
+  const auto reference = pushed_row(sim::CreepCrossing::kPath, kTc / 16, times);
+  std::vector<std::vector<double>> error(times.size());
+  for (const double dt : {kTc, 2 * kTc, 4 * kTc}) {
+    const auto x = pushed_row(sim::CreepCrossing::kPath, dt, times);
+    for (std::size_t i = 0; i < times.size(); ++i) error[i].push_back(largest_difference(x[i], reference[i]));
+  }
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    SCOPED_TRACE(::testing::Message() << "t = " << times[i] << " s");
+    EXPECT_GT(error[i][0], 1e-7);  // the error is far above round-off
+    for (std::size_t j = 1; j < error[i].size(); ++j) {
+      EXPECT_GT(error[i][j] / error[i][j - 1], 1.6);
+      EXPECT_LT(error[i][j] / error[i][j - 1], 2.6);
+    }
+  }
 }
