@@ -7,39 +7,29 @@ clusters are small (docs/performance.md, section 4.2).
     python3 bench/contact_components.py RUN.h5 [FRAME ...]
 
 Without FRAME: ten frames spread over the run. Contacts with walls and the intruder do not
-join grains. Needs h5py (Debian: python3-h5py).
+join grains. Needs h5py and SciPy (Debian: python3-h5py python3-scipy).
 """
 import sys
 
+try:
+    import h5py
+    import numpy as np
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import connected_components
+except ImportError as e:
+    sys.exit(f"contact_components.py: needs h5py, NumPy and SciPy (apt-get install python3-h5py python3-scipy): {e}")
 
-def components(n, edges):
-    """Sizes of the components of n vertices joined by the edges (i, j), largest first."""
-    parent = list(range(n))
 
-    def root(i):
-        while parent[i] != i:
-            parent[i] = parent[parent[i]]
-            i = parent[i]
-        return i
-
-    for i, j in edges:
-        ri, rj = root(i), root(j)
-        if ri != rj:
-            parent[max(ri, rj)] = min(ri, rj)
-    sizes = {}
-    for i in range(n):
-        r = root(i)
-        sizes[r] = sizes.get(r, 0) + 1
-    return sorted(sizes.values(), reverse=True)
+def components(n, a, b):
+    """Sizes of the components of n vertices joined by the edges (a[k], b[k]), largest first."""
+    graph = coo_matrix((np.ones(len(a), dtype=np.int8), (a, b)), shape=(n, n))
+    _, label = connected_components(graph, directed=False)
+    return sorted(np.bincount(label).tolist(), reverse=True)
 
 
 def main(argv):
     if len(argv) < 2:
         sys.exit("usage: contact_components.py RUN.h5 [FRAME ...]")
-    try:
-        import h5py
-    except ImportError:
-        sys.exit("contact_components.py: needs h5py (apt-get install python3-h5py)")
     try:
         f = h5py.File(argv[1], "r")
         offset = f["frames/contact_offset"][:]
@@ -60,12 +50,13 @@ def main(argv):
     print("frame,time_s,grains,grain_contacts,free_grains,largest,second,in_largest")
     for k in wanted:
         s, e = int(offset[k]), int(offset[k + 1])
-        a, b = body_a[s:e], body_b[s:e]
-        pairs = [(int(i), int(j)) for i, j in zip(a, b) if 0 <= i < grains and 0 <= j < grains]
-        sizes = components(grains, pairs)
+        a, b = body_a[s:e].astype(np.int64), body_b[s:e].astype(np.int64)
+        between_grains = (a >= 0) & (a < grains) & (b >= 0) & (b < grains)
+        a, b = a[between_grains], b[between_grains]
+        sizes = components(grains, a, b)
         free = sum(1 for x in sizes if x == 1)
         second = sizes[1] if len(sizes) > 1 else 0
-        print(f"{k},{times[k]:.6g},{grains},{len(pairs)},{free},{sizes[0]},{second},{sizes[0] / grains:.3f}")
+        print(f"{k},{times[k]:.6g},{grains},{len(a)},{free},{sizes[0]},{second},{sizes[0] / grains:.3f}")
 
 
 if __name__ == "__main__":
