@@ -1,6 +1,7 @@
 // chainscope bench [--quick | --scene SCENE.toml] [--rule R]... [--seeds N [--first-seed K] [--compare skips|dt]]
 //                  [--set KEY=VALUE ...] [-o bench/results/<machine>.csv] [--work-dir DIR] [--keep]
 // chainscope bench --combine TABLE.csv... [-o SUMMARY.csv]
+// chainscope bench (the same options as the stopped bench) --work-dir DIR --finished
 #include <fmt/core.h>
 #include <unistd.h>
 
@@ -36,6 +37,7 @@ struct BenchOptions {
   int seeds = 0;  // > 0: the ensemble plan
   int first_seed = 1;
   std::vector<std::string> sets;  // KEY=VALUE on top of every variant
+  bool finished = false;          // summarise what an earlier attempt in --work-dir finished; run nothing
 };
 
 std::string host_name() {
@@ -182,6 +184,40 @@ void combine(const BenchOptions& o, const std::string& machine) {
   fmt::print("summary of {} runs from {} tables: {}\n", all.size(), o.combine.size(), o.output);
 }
 
+// The table of the results (and the ensemble's summary, or the single runs' figure) next to it.
+void write_results(const BenchOptions& o, const std::string& machine, const std::filesystem::path& out,
+                   const std::vector<BenchResult>& results) {
+  fmt::print("grains {}, steps {} (first run); errors against each run's baseline, '/se' in its standard errors\n",
+             results.front().grains, results.front().steps);
+  write_csv(out, machine, results);
+  if (o.seeds > 0) {
+    std::filesystem::path summary = out;
+    summary.replace_filename(out.stem().string() + "-summary.csv");
+    write_summary(summary, machine, summarise_ensemble(results));
+    fmt::print("runs: {}\nsummary: {}\n", out.string(), summary.string());
+  } else {
+    std::filesystem::path png = out;
+    png.replace_extension(".png");
+    draw(png, results);
+    fmt::print("results: {}\nfigure: {}\n", out.string(), png.string());
+  }
+}
+
+// --finished: the table and summary of the runs an earlier attempt of the plan finished in
+// `work`, each with its baseline; nothing is run and the folder is left as it is.
+void summarise_finished(const BenchOptions& o, const std::string& machine, const std::filesystem::path& out,
+                        const BenchPlan& plan, const std::filesystem::path& work) {
+  const std::vector<BenchResult> results = finished_runs(plan, work);
+  if (results.empty())
+    throw sim::InputError(fmt::format("--work-dir {}: no run there has finished together with its baseline yet",
+                                      work.string()));
+  fmt::print("chainscope bench: {} of {} runs finished in {} (with their baselines); nothing is run\n", results.size(),
+             plan.variants.size(), work.string());
+  print_header();
+  for (const BenchResult& r : results) print_row(r, baseline_of(r, results));
+  write_results(o, machine, out, results);
+}
+
 void run(const BenchOptions& o) {
   const std::string machine = o.machine.empty() ? host_name() : o.machine;
   // The name becomes part of a file name and of every CSV row.
@@ -228,6 +264,8 @@ void run(const BenchOptions& o) {
       o.output.empty() ? std::filesystem::path("bench") / "results" /
                              (machine + (o.quick ? "-quick" : "") + (o.seeds > 0 ? "-ensemble" : "") + ".csv")
                        : std::filesystem::path(o.output);
+  if (o.finished && o.work_dir.empty())
+    throw sim::InputError("--finished: give the --work-dir of the earlier attempt to summarise");
   if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
   // The runs are shared by the processes of an MPI job (apps/work_queue.hpp), or run here.
   const std::unique_ptr<WorkQueue> queue = make_work_queue();
@@ -248,6 +286,14 @@ void run(const BenchOptions& o) {
     throw sim::InputError(fmt::format("--work-dir {}: holds the runs of another bench (its bench_plan.txt lists other "
                                       "runs); give an empty or new folder",
                                       work.string()));
+  if (o.finished) {
+    if (!again)
+      throw sim::InputError(fmt::format("--finished: --work-dir {} holds no earlier attempt of this bench (no "
+                                        "bench_plan.txt)",
+                                        work.string()));
+    if (queue->is_root()) summarise_finished(o, machine, out, plan, work);
+    return;
+  }
   if (!again && std::filesystem::exists(work) && !std::filesystem::is_empty(work))
     throw sim::InputError(fmt::format("--work-dir {}: exists and is neither empty nor the folder of an earlier "
                                       "attempt of this bench",
@@ -270,20 +316,7 @@ void run(const BenchOptions& o) {
     print_row(r, baseline_of(r, done));
   });
   if (!queue->is_root()) return;
-  fmt::print("grains {}, steps {} (first run); errors against each run's baseline, '/se' in its standard errors\n",
-             results.front().grains, results.front().steps);
-  write_csv(out, machine, results);
-  if (o.seeds > 0) {
-    std::filesystem::path summary = out;
-    summary.replace_filename(out.stem().string() + "-summary.csv");
-    write_summary(summary, machine, summarise_ensemble(results));
-    fmt::print("runs: {}\nsummary: {}\n", out.string(), summary.string());
-  } else {
-    std::filesystem::path png = out;
-    png.replace_extension(".png");
-    draw(png, results);
-    fmt::print("results: {}\nfigure: {}\n", out.string(), png.string());
-  }
+  write_results(o, machine, out, results);
   if (!o.keep) std::filesystem::remove_all(work);
 }
 
@@ -328,6 +361,10 @@ void add_bench_command(CLI::App& app) {
                   "runs nothing")
       ->excludes(seeds)
       ->type_name("TABLE.csv");
+  cmd->add_flag("--finished", opts->finished,
+                "Write the table (and summary) of the runs that an earlier, stopped attempt of the same bench finished "
+                "in --work-dir, each with its baseline; runs nothing")
+      ->excludes("--combine");
   cmd->callback([opts] { run(*opts); });
 }
 

@@ -419,4 +419,21 @@ std::vector<BenchResult> run_bench(const BenchPlan& plan, const std::filesystem:
   return results;
 }
 
+std::vector<BenchResult> finished_runs(const BenchPlan& plan, const std::filesystem::path& work_dir) {
+  std::vector<BenchResult> finished;
+  for (std::size_t i = 0; i < plan.variants.size(); ++i) {
+    const std::filesystem::path file = work_dir / fmt::format("run{:02}", i) / kMeasured;
+    if (std::filesystem::exists(file)) finished.push_back(from_measured_text(plan.variants[i], sim::read_whole_file(file)));
+  }
+  const auto has_baseline = [&](const BenchResult& r) {
+    return std::any_of(finished.begin(), finished.end(), [&](const BenchResult& b) {
+      return b.variant.rule == r.variant.rule && b.variant.seed == r.variant.seed && b.variant.kind == r.variant.baseline_kind;
+    });
+  };
+  std::vector<BenchResult> paired;
+  for (const BenchResult& r : finished)
+    if (has_baseline(r)) paired.push_back(r);
+  return paired;
+}
+
 }  // namespace chainscope::apps

@@ -114,4 +114,9 @@ std::string plan_fingerprint(const BenchPlan& plan);
 std::vector<BenchResult> run_bench(const BenchPlan& plan, const std::filesystem::path& work_dir, WorkQueue& queue,
                                    const std::function<void(const BenchResult&)>& on_result);
 
+// What a stopped attempt of the plan in `work_dir` has measured: the results of the runs that
+// finished there (their run<i>/measured.txt), in plan order, without those whose baseline
+// has not finished. Runs nothing.
+std::vector<BenchResult> finished_runs(const BenchPlan& plan, const std::filesystem::path& work_dir);
+
 }  // namespace chainscope::apps

@@ -278,6 +278,54 @@ TEST_F(Sweep, AKilledBenchEnsembleIsTakenUpWhereItEnded) {
   EXPECT_NE(other.err.find("holds the runs of another bench"), std::string::npos) << other.err;
 }
 
+// `--finished` summarises what a stopped ensemble has measured, without running anything: the
+// runs that finished, each with its baseline. Here seed 2's variant is taken as not finished,
+// then seed 1's baseline: the table keeps the runs that have their baseline, and the
+// summary pairs only those, with the values of the whole ensemble's table.
+TEST_F(Sweep, AStoppedBenchEnsembleIsSummarisedFromTheRunsThatFinished) {
+  tiny_scene();
+  const std::string args = "bench --scene tiny.toml --seeds 2 --set run.duration=0.05 --machine t";
+  const CommandResult whole = run(words({chainscope_binary(), args, "-o whole/t.csv --work-dir w --keep"}));
+  ASSERT_EQ(whole.exit_code, 0) << whole.err;
+  const auto table = [&](const fs::path& f) { return sim::read_csv_table(dir_ / f).rows; };
+  const auto all = table("whole/t.csv");
+  ASSERT_EQ(all.size(), 4u);
+  // The plan's runs: run00, run01 of seed 1 (baseline first), run02, run03 of seed 2.
+  const auto row_named = [&](const std::vector<sim::CsvRow>& rows, const std::string& name) {
+    for (const auto& r : rows)
+      if (r.at("variant") == name) return r;
+    ADD_FAILURE() << "no row " << name;
+    return sim::CsvRow{};
+  };
+  std::vector<std::string> baselines, variants;
+  for (const auto& r : all) (r.at("kind") == r.at("baseline") ? baselines : variants).push_back(r.at("variant"));
+  ASSERT_EQ(baselines.size(), 2u);
+  ASSERT_EQ(variants.size(), 2u);
+  fs::remove(dir_ / "w" / "run03" / "measured.txt");
+  const CommandResult part = run(words({chainscope_binary(), args, "-o part/t.csv --work-dir w --finished"}));
+  ASSERT_EQ(part.exit_code, 0) << part.err;
+  EXPECT_NE(part.out.find("3 of 4 runs finished"), std::string::npos) << part.out;
+  const auto rows = table("part/t.csv");
+  ASSERT_EQ(rows.size(), 3u);
+  for (const auto& r : rows)
+    for (const char* c : {"drag_mean", "z_mean", "rho_mean", "drag_error"})
+      EXPECT_EQ(r.at(c), row_named(all, r.at("variant")).at(c)) << r.at("variant") << " " << c;
+  for (const auto& r : table("part/t-summary.csv")) EXPECT_EQ(r.at("pairs"), "1") << r.at("observable");
+  EXPECT_TRUE(fs::exists(dir_ / "w" / "run02" / "measured.txt"));  // the folder is left as it was
+
+  fs::remove(dir_ / "w" / "run00" / "measured.txt");  // seed 1's baseline: its variant goes too
+  const CommandResult one = run(words({chainscope_binary(), args, "-o one/t.csv --work-dir w --finished"}));
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  EXPECT_EQ(table("one/t.csv").size(), 1u);  // seed 2's baseline alone
+  fs::remove(dir_ / "w" / "run02" / "measured.txt");
+  const CommandResult none = run(words({chainscope_binary(), args, "-o none/t.csv --work-dir w --finished"}));
+  EXPECT_EQ(none.exit_code, 1);
+  EXPECT_NE(none.err.find("no run there has finished"), std::string::npos) << none.err;
+  const CommandResult elsewhere = run(words({chainscope_binary(), args, "-o x/t.csv --work-dir empty --finished"}));
+  EXPECT_EQ(elsewhere.exit_code, 1);
+  EXPECT_NE(elsewhere.err.find("holds no earlier attempt"), std::string::npos) << elsewhere.err;
+}
+
 TEST_F(Sweep, ThreeMpiRanksShareTheRunsAndGiveTheSameSummary) {
   if (sanitized()) GTEST_SKIP() << "OpenMPI's own allocations are not chainscope's; the release suite runs this";
   ASSERT_TRUE(have_program("mpirun")) << "mpirun (Debian package openmpi-bin) is missing: run scripts/setup.sh";
