@@ -29,6 +29,7 @@ struct BenchOptions {
   std::string scene;                  // a user's bench scene instead of the built-in one
   std::vector<std::string> rules;     // basal.rule values to run (default: see add_bench_command)
   std::string compare = "skips";      // the ensemble's comparison
+  std::vector<std::string> rungs;     // --compare dt: the larger time steps to run (default: all)
   std::vector<std::string> combine;   // run tables of earlier ensembles to summarise together
   std::string output;  // default bench/results/<machine>.csv
   std::string machine;
@@ -246,9 +247,10 @@ void run(const BenchOptions& o) {
     else
       rules.assign(sim::kBasalRuleNames.begin(), sim::kBasalRuleNames.end());
   }
+  if (!o.rungs.empty() && o.compare != "dt") throw sim::InputError("--rung: only with --compare dt");
   const double dt = scene_dt(base, o.sets);
   BenchPlan plan = o.seeds > 0 ? bench_ensemble_plan(o.compare == "dt" ? BenchComparison::kDt : BenchComparison::kSkips,
-                                                     o.seeds, o.first_seed, rules, dt)
+                                                     o.seeds, o.first_seed, rules, dt, o.rungs)
                                : bench_plan(o.quick || !o.scene.empty(), rules, dt);
   plan.scene_toml = base.scene_toml;
   plan.scene_origin = base.scene_origin;
@@ -351,11 +353,16 @@ void add_bench_command(CLI::App& app) {
                   "(--combine)")
       ->check(CLI::Range(1, 1000000))
       ->needs(seeds);
-  cmd->add_option("--compare", opts->compare,
+  auto* compare = cmd->add_option("--compare", opts->compare,
                   "What the ensemble compares: skips (every skip off against the default skips) or dt (the scene's dt "
                   "against x2, x4 and auto, default skips)")
       ->check(CLI::IsMember({"skips", "dt"}))
       ->needs(seeds);
+  cmd->add_option("--rung", opts->rungs,
+                  "With --compare dt: a larger time step to run against the scene's (x2, x4, auto); repeatable. "
+                  "Default: all three")
+      ->check(CLI::IsMember({"x2", "x4", "auto"}))
+      ->needs(compare);
   cmd->add_option("--combine", opts->combine,
                   "Summarise the run tables of earlier --seeds runs (disjoint seed ranges) together into -o SUMMARY.csv; "
                   "runs nothing")

@@ -71,6 +71,20 @@ std::vector<std::pair<std::string, std::string>> dt_ladder(double dt) {
           {"all skips, dt auto", "run.dt=auto"}};
 }
 
+// The rungs of dt_ladder named in `rungs` ("x2", "x4", "auto": the kind's last word), in the
+// ladder's order; all of them when `rungs` is empty.
+std::vector<std::pair<std::string, std::string>> dt_rungs(double dt, const std::vector<std::string>& rungs) {
+  const auto all = dt_ladder(dt);
+  const auto name = [](const std::pair<std::string, std::string>& rung) { return rung.first.substr(rung.first.rfind(' ') + 1); };
+  for (const std::string& r : rungs)
+    if (std::none_of(all.begin(), all.end(), [&](const auto& rung) { return name(rung) == r; }))
+      throw sim::InputError(fmt::format("--rung {}: not a rung of the ladder (x2, x4, auto)", r));
+  std::vector<std::pair<std::string, std::string>> chosen;
+  for (const auto& rung : all)
+    if (rungs.empty() || std::find(rungs.begin(), rungs.end(), name(rung)) != rungs.end()) chosen.push_back(rung);
+  return chosen;
+}
+
 struct Observable {
   const char* name;
   Measured BenchResult::*field;
@@ -117,7 +131,7 @@ BenchPlan bench_plan(bool quick, const std::vector<std::string>& rules, double d
 }
 
 BenchPlan bench_ensemble_plan(BenchComparison comparison, int seeds, int first_seed, const std::vector<std::string>& rules,
-                              double dt) {
+                              double dt, const std::vector<std::string>& rungs) {
   if (seeds < 2) throw sim::InputError(fmt::format("--seeds {}: an ensemble needs at least 2 seeds", seeds));
   if (first_seed < 1) throw sim::InputError(fmt::format("--first-seed {}: seeds start at 1", first_seed));
   if (rules.empty()) throw sim::InputError("bench: no basal rule to run (--rule)");
@@ -134,7 +148,7 @@ BenchPlan bench_ensemble_plan(BenchComparison comparison, int seeds, int first_s
         add("all skips", {}, "reference");
       } else {
         add("all skips", {}, "all skips");
-        for (const auto& [kind, set] : dt_ladder(dt)) add(kind, {set}, "all skips");
+        for (const auto& [kind, set] : dt_rungs(dt, rungs)) add(kind, {set}, "all skips");
       }
     }
   }

@@ -70,9 +70,11 @@ BenchPlan bench_plan(bool quick, const std::vector<std::string>& rules, double d
 // The ensemble plan: `comparison` for each rule from `seeds` packings (grains.seed =
 // first_seed ... first_seed + seeds - 1), paired: the runs of one seed start from the same
 // packing. A single run of this chaotic scene cannot resolve a 2 % change of <F_D> (one
-// grain moved by 0.1 nm changes it by more); an ensemble of paired runs can.
+// grain moved by 0.1 nm changes it by more); an ensemble of paired runs can. Under kDt,
+// `rungs` names the larger time steps to run ("x2", "x4", "auto"; empty: all three).
 BenchPlan bench_ensemble_plan(BenchComparison comparison, int seeds, int first_seed,
-                              const std::vector<std::string>& rules, double dt);
+                              const std::vector<std::string>& rules, double dt,
+                              const std::vector<std::string>& rungs = {});
 
 // Mean of paired samples and of their differences, each with its standard error (the
 // spread over the pairs / sqrt(pairs)).

@@ -33,7 +33,10 @@ TEST(BenchCli, BadSetOrSeedsFailsBeforeAnythingIsWritten) {
                {"--quick --first-seed 3", "--first-seed"},
                {"--quick --first-seed 1", "--first-seed"},
                {"--quick --machine ../elsewhere", "--machine"},
-               {"--quick --machine .hidden", "--machine"}};
+               {"--quick --machine .hidden", "--machine"},
+               {"--quick --rung x4", "--rung"},
+               {"--quick --seeds 2 --compare dt --rung x3", "--rung"},
+               {"--quick --seeds 2 --compare skips --rung x4", "--rung"}};
   for (const auto& c : cases) {
     const chainscope::test::CliResult o = run_bench(dir, c.args);
     EXPECT_EQ(o.exit_code, 1) << c.args << ": " << o.err;

@@ -92,6 +92,20 @@ TEST(BenchEnsemble, DtPlanLaddersEachRuleAgainstItsOwnDt) {
   EXPECT_EQ(plan.variants[15].name(), "stop: all skips, dt auto, seed 10");
 }
 
+// --rung picks rungs of the ladder, in the ladder's order, each against the seed's baseline.
+TEST(BenchEnsemble, DtPlanRunsOnlyTheRungsAsked) {
+  const apps::BenchPlan plan =
+      apps::bench_ensemble_plan(apps::BenchComparison::kDt, 2, 25, {"creep"}, 4e-6, {"auto", "x4"});
+  ASSERT_EQ(plan.variants.size(), 2u * 3u);
+  EXPECT_TRUE(plan.variants[0].is_baseline());
+  EXPECT_EQ(plan.variants[1].name(), "creep: all skips, dt x4, seed 25");
+  EXPECT_EQ(plan.variants[1].overrides.front(), "run.dt=1.6e-05");
+  EXPECT_EQ(plan.variants[2].name(), "creep: all skips, dt auto, seed 25");
+  EXPECT_EQ(plan.variants[2].baseline_kind, "all skips");
+  EXPECT_EQ(plan.variants[5].seed, 26u);
+  EXPECT_THROW(apps::bench_ensemble_plan(apps::BenchComparison::kDt, 2, 1, {"creep"}, 4e-6, {"x3"}), sim::InputError);
+}
+
 TEST(BenchEnsemble, SinglePlanReadsEveryRunAgainstItsRulesReference) {
   const apps::BenchPlan plan = apps::bench_plan(true, {"coulomb", "creep"}, 3.2e-6);
   // quick: reference, all skips, 2 threads (first rule only), x2, x4, auto.
