@@ -9,7 +9,7 @@
 #include <fstream>
 #include <string>
 
-#include "common/run_chainscope.hpp"
+#include "common/cli_run.hpp"
 #include "common/frame_builder.hpp"
 #include "sim/io/run_writer.hpp"
 
@@ -18,12 +18,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class Cli : public ::testing::Test {
+class Cli : public chainscope::testing::CliTest {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("chainscope_cli_test_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    CliTest::SetUp();
     // Cell [-1.25, 1.25]^2: wall | g0 | g1 | intruder, 20 frames, the intruder moving along +x.
     graph::testing::FrameBuilder b(-1.25, 1.25, -1.25, 1.25);
     const int g0 = b.grain(-1.15, 0.5, 0.1), g1 = b.grain(-0.95, 0.5, 0.1);
@@ -49,11 +47,8 @@ class Cli : public ::testing::Test {
     }
     w.on_finish();
   }
-  void TearDown() override { fs::remove_all(dir_); }
   fs::path run_file() const { return dir_ / "run.h5"; }
-  test::CliResult run(const std::string& args) const { return test::run_chainscope(args, dir_); }
   static std::string q(const fs::path& p) { return test::quoted(p); }
-  fs::path dir_;
 };
 
 TEST_F(Cli, FabricDragRenderOnAGoodFile) {

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <string>
 
-#include "common/run_chainscope.hpp"
+#include "common/cli_run.hpp"
 #include "sim/io/run_writer.hpp"
 
 namespace {
@@ -17,19 +17,8 @@ using namespace chainscope::sim;
 using chainscope::test::CliResult;
 using chainscope::test::run_chainscope;
 
-class InfoCli : public ::testing::Test {
+class InfoCli : public chainscope::testing::CliTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("chainscope_info_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
-            std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  CliResult run(const std::string& args) const { return run_chainscope(args, dir_); }
-
   static std::string quoted(const fs::path& p) { return chainscope::test::quoted(p); }
 
   // A small run: 6 grains (4 small, 2 large) and the intruder, `frames` frames of 3 contacts,
@@ -79,7 +68,6 @@ class InfoCli : public ::testing::Test {
     else if (!stop_reason.empty()) writer.close_unfinished(stop_reason);
   }
 
-  fs::path dir_;
 };
 
 TEST_F(InfoCli, MissingFileExitsOneNamingIt) {

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <string>
 
-#include "common/run_chainscope.hpp"
+#include "common/cli_run.hpp"
 #include "sim/scene/scene_loader.hpp"
 
 namespace chainscope::apps {
@@ -14,29 +14,16 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class SceneCli : public ::testing::Test {
+class SceneCli : public chainscope::testing::CliTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("chainscope_scene_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
-            "_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  // Runs `chainscope <args>` (args already shell-quoted where needed).
-  test::CliResult run(const std::string& args) const { return test::run_chainscope(args, dir_); }
-
   std::string write(const std::string& name, const std::string& text) const {
     std::ofstream(dir_ / name) << text;
     return test::quoted(dir_ / name);
   }
 
-  fs::path dir_;
 };
 
-const std::string kBaseCase = "'" + std::string(CHAINSCOPE_SOURCE_DIR) + "/data/scenes/base_case.toml'";
+const std::string kBaseCase = test::quoted(std::string(CHAINSCOPE_SOURCE_DIR) + "/data/scenes/base_case.toml");
 
 TEST_F(SceneCli, BadSceneFileExitsOneAndNamesTheKeyOnStderr) {
   const auto file = write("bad.toml", "[contacts]\ngrain_grain = { restitution = 1.5, friction = 1.2 }\n");

@@ -13,7 +13,7 @@
 #include <string>
 #include <thread>
 
-#include "common/run_chainscope.hpp"
+#include "common/cli_run.hpp"
 #include "common/slurp.hpp"
 #include "sim/model/errors.hpp"
 #include "sim/io/run_reader.hpp"
@@ -25,30 +25,11 @@ namespace fs = std::filesystem;
 using chainscope::test::CliResult;
 using chainscope::test::slurp;
 
-class SimulateCli : public ::testing::Test {
+class SimulateCli : public chainscope::testing::CliTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("chainscope_sim_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
-            std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  CliResult run(const std::string& args) { return chainscope::test::run_chainscope(args, dir_); }
-
   // A tiny scene from a grain file: two grains and the intruder in a 40 mm cell.
-  fs::path small_scene(const std::string& extra = "") {
-    std::ofstream(dir_ / "grains.csv") << "x,y,r\n0.0,0.01,0.002\n0.005,-0.01,0.0025\n";
-    std::ofstream(dir_ / "scene.toml") << "[cell]\nwidth = 0.04\nheight = 0.04\n"
-                                          "[grains]\nfile = \"grains.csv\"\n"
-                                          "[intruder]\nstart = [-0.01, 0.0]\nend = [0.01, 0.0]\nspeed = 0.05\n"
-                                       << extra;
-    return dir_ / "scene.toml";
-  }
+  fs::path small_scene(const std::string& extra = "") const { return two_grain_scene(extra); }
 
-  fs::path dir_;
 };
 
 TEST_F(SimulateCli, RunsASmallSceneAndReportsTheSummary) {

@@ -12,7 +12,7 @@
 #include <fmt/core.h>
 
 #include "apps/chains_report.hpp"
-#include "common/run_chainscope.hpp"
+#include "common/cli_run.hpp"
 #include "common/slurp.hpp"
 #include "sim/io/run_writer.hpp"
 #include "common/synthetic_run.hpp"
@@ -24,20 +24,7 @@ namespace fs = std::filesystem;
 
 using test::slurp;
 
-class TrackChainsCli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / ("chainscope_track_" + std::to_string(::getpid()) + "_" + info->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    if (!HasFailure()) fs::remove_all(dir_);
-  }
-  test::CliResult run(const std::string& args) const { return test::run_chainscope(args, dir_); }
-  fs::path dir_;
-};
+using TrackChainsCli = chainscope::testing::CliTest;
 
 TEST_F(TrackChainsCli, MissingRunFileIsBadInput) {
   const auto r = run("track-chains '" + (dir_ / "no_such_run.h5").string() + "' -o '" + dir_.string() + "'");

@@ -1,5 +1,5 @@
-// A fixture for tests of the built chainscope binary: a scratch folder per test, removed
-// afterwards, commands run in it (common/run_chainscope.hpp), and a small scene to run.
+// A fixture for tests of the built chainscope binary: a scratch folder per test
+// (common/folder_test.hpp), commands run in it (common/run_chainscope.hpp), and a small scene to run.
 #pragma once
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -8,21 +8,13 @@
 #include <fstream>
 #include <string>
 
+#include "common/folder_test.hpp"
 #include "common/run_chainscope.hpp"
 
 namespace chainscope::testing {
 
-class CliTest : public ::testing::Test {
+class CliTest : public FolderTest {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = std::filesystem::temp_directory_path() /
-           ("chainscope_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" + std::to_string(::getpid()));
-    std::filesystem::remove_all(dir_);
-    std::filesystem::create_directories(dir_);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-
   test::CliResult run(const std::string& args) const { return test::run_chainscope(args, dir_); }
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
 
@@ -36,8 +28,6 @@ class CliTest : public ::testing::Test {
                                        << extra;
     return path("scene.toml");
   }
-
-  std::filesystem::path dir_;
 };
 
 }  // namespace chainscope::testing

@@ -14,6 +14,7 @@
 #include <sstream>
 #include <string>
 
+#include "common/folder_test.hpp"
 #include "common/run_chainscope.hpp"
 #include "common/slurp.hpp"
 
@@ -78,24 +79,8 @@ duration = 0.4
 frame_interval = 0.02
 )";
 
-class ToolTest : public ::testing::Test {
+class ToolTest : public FolderTest {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    std::string name = "chainscope_";
-    name += info->test_suite_name();
-    name += '_';
-    name += info->name();
-    name += '_';
-    name += std::to_string(::getpid());
-    dir_ = fs::temp_directory_path() / name;
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    if (!HasFailure()) fs::remove_all(dir_);  // kept for a look when a test fails
-  }
-
   // Runs `command` with /bin/sh in the test's folder.
   CommandResult run(const std::string& command) const {
     const fs::path out = dir_ / ".stdout", err = dir_ / ".stderr";
@@ -121,8 +106,6 @@ class ToolTest : public ::testing::Test {
     EXPECT_EQ(r.exit_code, 0) << r.err;
     return dir_ / "run.h5";
   }
-
-  fs::path dir_;
 };
 
 }  // namespace chainscope::testing

@@ -89,10 +89,33 @@ TEST(CreepPath, BreakingOutEndsTheStepAtVPrimePlusTheSlideSinceTheCrossing) {
   EXPECT_REL(o.fx, slide, 1e-12);
   EXPECT_REL(o.end_vx, kVt + 0.4 * dt * slide / m, 1e-12);
   EXPECT_EQ(o.end_vy, 0.0);
-  // From rest (the first step of a run), the creep speed 0 to 1.4 v': theta = 1/1.4.
+  // From rest (a sleeper woken on this step), the creep speed 0 to 1.4 v': theta = 1/1.4.
   const sim::CreepPathOutcome r = sim::apply_creep_along_path(law, m, 0.0, 0.0, 0.0, 0.0, true, f, 0.0, dt);
   ASSERT_TRUE(r.broke_out);
   EXPECT_REL(r.end_vx, kVt + (1.0 - 1.0 / 1.4) * dt * slide / m, 1e-12);
+}
+
+// The same break-out with the contact force at 60 degrees to the creep velocity: the grain
+// ends the step at v' along the static-friction force F_s = F_c - mu_s m g u/|u| it crossed
+// v' with (neither along u nor along F_c), plus 0.4 dt of the sliding force
+// F_c - mu_d m g u/|u|.
+TEST(CreepPath, BreakingOutStartsAlongTheStaticForceAtTheCrossing) {
+  const sim::BasalLaw law = path_law();
+  const double m = 5e-5, dt = 4 * kTc;
+  const double limit = kMuS * kG * m, stop = 1.4 * m * kVt / kTc;
+  const double c = 0.5, s = std::sqrt(3.0) / 2;
+  // |f (c, s) - limit (1, 0)| = stop
+  const double f = limit * c + std::sqrt(limit * limit * c * c - limit * limit + stop * stop);
+  const double cx = f * c, cy = f * s;
+  const sim::CreepPathOutcome o = sim::apply_creep_along_path(law, m, 0.4 * kVt, 0.0, 0.0, 0.0, true, cx, cy, dt);
+  ASSERT_TRUE(o.broke_out);
+  const double sx = cx - limit, sy = cy;
+  EXPECT_REL(std::hypot(sx, sy), stop, 1e-12);
+  const double slide_x = cx - kMuD * kG * m, slide_y = cy;
+  EXPECT_REL(o.fx, slide_x, 1e-12);
+  EXPECT_REL(o.fy, slide_y, 1e-12);
+  EXPECT_REL(o.end_vx, kVt * sx / stop + 0.4 * dt * slide_x / m, 1e-12);
+  EXPECT_REL(o.end_vy, kVt * sy / stop + 0.4 * dt * slide_y / m, 1e-12);
 }
 
 namespace {

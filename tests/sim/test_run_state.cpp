@@ -10,6 +10,7 @@
 #include <map>
 #include <random>
 
+#include "common/folder_test.hpp"
 #include "common/test_scenes.hpp"
 #include "sim/model/errors.hpp"
 #include "sim/run_state.hpp"
@@ -73,15 +74,7 @@ Scene checkpoint_scene() {
   return s;
 }
 
-class RunState : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("chainscope_run_state_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
-};
+using RunState = chainscope::testing::FolderTest;
 
 // Checkpoints `scene` after 20 blocks of steps, restores it on two threads and steps both on.
 void expect_checkpoint_continues(const Scene& scene, const fs::path& dir) {

@@ -9,6 +9,7 @@
 #include <initializer_list>
 #include <string>
 
+#include "common/folder_test.hpp"
 #include "sim/model/errors.hpp"
 #include "sim/io/grain_file.hpp"
 
@@ -17,17 +18,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class GrainFile : public ::testing::Test {
+class GrainFile : public chainscope::testing::FolderTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("chainscope_grains_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
-            std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   fs::path write(const std::string& text, const std::string& name = "grains.csv") const {
     const auto p = dir_ / name;
     std::ofstream(p, std::ios::binary) << text;
@@ -47,7 +39,6 @@ class GrainFile : public ::testing::Test {
     }
   }
 
-  fs::path dir_;
 };
 
 TEST_F(GrainFile, RequiredColumnsOnlyLeaveVelocitiesAtZero) {

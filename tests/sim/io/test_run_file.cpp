@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "common/folder_test.hpp"
 #include "sim/model/errors.hpp"
 #include "sim/io/run_reader.hpp"
 #include "sim/io/run_writer.hpp"
@@ -32,22 +33,7 @@ using namespace chainscope::sim;
 
 namespace {
 
-// A folder of its own under the system temp folder, removed after the test.
-class RunFileTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / ("chainscope_test_run_file_" + std::to_string(::getpid())) /
-           (std::string(info->test_suite_name()) + "_" + info->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(dir_.parent_path(), ec);
-  }
-  fs::path dir_;
-};
+using RunFileTest = chainscope::testing::FolderTest;
 
 constexpr double kDt = 2.5e-6;
 

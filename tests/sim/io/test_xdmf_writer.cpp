@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "common/folder_test.hpp"
 #include "sim/io/run_writer.hpp"
 #include "sim/io/xdmf_writer.hpp"
 
@@ -26,17 +27,7 @@ using namespace chainscope::sim;
 
 namespace {
 
-class XdmfWriterTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("chainscope_test_xdmf_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
-};
+using XdmfWriterTest = chainscope::testing::FolderTest;
 
 constexpr std::size_t kBodies = 6;
 

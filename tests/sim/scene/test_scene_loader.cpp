@@ -16,6 +16,7 @@
 
 #include <toml++/toml.h>
 
+#include "common/folder_test.hpp"
 #include "sim/model/errors.hpp"
 #include "sim/scene/scene_loader.hpp"
 
@@ -27,13 +28,7 @@ namespace fs = std::filesystem;
 // A fresh folder per test, removed afterwards.
 class TempDir {
  public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() /
-            (std::string("chainscope_scene_") + info->test_suite_name() + "_" + info->name() + "_" + std::to_string(::getpid()));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
+  TempDir() : path_(chainscope::testing::fresh_test_folder()) {}
   ~TempDir() { fs::remove_all(path_); }
   fs::path write(const std::string& name, const std::string& text) const {
     const auto p = path_ / name;

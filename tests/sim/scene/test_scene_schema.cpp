@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "common/folder_test.hpp"
 #include "sim/model/errors.hpp"
 #include "sim/scene/scene_key_table.hpp"
 #include "sim/scene/scene_loader.hpp"
@@ -74,20 +75,16 @@ std::string other_value(const SceneKey& key) {
       key.kind);
 }
 
-class SceneSchema : public ::testing::Test {
+class SceneSchema : public chainscope::testing::FolderTest {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("chainscope_scene_schema_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
+    FolderTest::SetUp();
     std::ofstream(dir_ / "grains.csv") << "x,y,r\n0,0,0.002\n";
   }
-  void TearDown() override { fs::remove_all(dir_); }
 
   Scene load(std::string_view text, const std::vector<std::string>& overrides = {}) const {
     return load_scene_string(text, "test.toml", dir_, overrides);
   }
-
-  fs::path dir_;
 };
 
 // Every key's value in `a` and `b`, by the schema, and the same materials.
