@@ -66,8 +66,7 @@ void print_header() {
 // rule and seed (itself for a baseline). Throws if it has not been run.
 const BenchResult& baseline_of(const BenchResult& r, const std::vector<BenchResult>& all) {
   for (const BenchResult& b : all)
-    if (b.variant.rule == r.variant.rule && b.variant.seed == r.variant.seed && b.variant.kind == r.variant.baseline_kind)
-      return b;
+    if (r.variant.has_baseline(b.variant)) return b;
   throw sim::RuntimeFailure(fmt::format("bench: `{}` has no `{}` run to compare with", r.variant.name(), r.variant.baseline_kind));
 }
 
@@ -208,6 +207,11 @@ void write_results(const BenchOptions& o, const std::string& machine, const std:
 // `work`, each with its baseline; nothing is run and the folder is left as it is.
 void summarise_finished(const BenchOptions& o, const std::string& machine, const std::filesystem::path& out,
                         const BenchPlan& plan, const std::filesystem::path& work) {
+  // What it writes must be new: a summary of part of a bench never replaces a table.
+  std::filesystem::path summary = out;
+  summary.replace_filename(out.stem().string() + (o.seeds > 0 ? "-summary.csv" : ".png"));
+  for (const auto& f : {out, summary})
+    if (std::filesystem::exists(f)) throw sim::InputError(fmt::format("--finished: -o {}: {} exists; give a new file name", out.string(), f.string()));
   const std::vector<BenchResult> results = finished_runs(plan, work);
   if (results.empty())
     throw sim::InputError(fmt::format("--work-dir {}: no run there has finished together with its baseline yet",

@@ -440,9 +440,7 @@ std::vector<BenchResult> finished_runs(const BenchPlan& plan, const std::filesys
     if (std::filesystem::exists(file)) finished.push_back(from_measured_text(plan.variants[i], sim::read_whole_file(file)));
   }
   const auto has_baseline = [&](const BenchResult& r) {
-    return std::any_of(finished.begin(), finished.end(), [&](const BenchResult& b) {
-      return b.variant.rule == r.variant.rule && b.variant.seed == r.variant.seed && b.variant.kind == r.variant.baseline_kind;
-    });
+    return std::any_of(finished.begin(), finished.end(), [&](const BenchResult& b) { return r.variant.has_baseline(b.variant); });
   };
   std::vector<BenchResult> paired;
   for (const BenchResult& r : finished)

@@ -33,6 +33,8 @@ struct BenchVariant {
   // against (its own kind for a baseline).
   std::string baseline_kind;
   bool is_baseline() const { return kind == baseline_kind; }
+  // Whether `b` is the run this one's errors are read against: same rule and seed, its baseline kind.
+  bool has_baseline(const BenchVariant& b) const { return b.rule == rule && b.seed == seed && b.kind == baseline_kind; }
   std::string name() const;  // rule, kind and seed
 };
 

@@ -312,6 +312,11 @@ TEST_F(Sweep, AStoppedBenchEnsembleIsSummarisedFromTheRunsThatFinished) {
       EXPECT_EQ(r.at(c), row_named(all, r.at("variant")).at(c)) << r.at("variant") << " " << c;
   for (const auto& r : table("part/t-summary.csv")) EXPECT_EQ(r.at("pairs"), "1") << r.at("observable");
   EXPECT_TRUE(fs::exists(dir_ / "w" / "run02" / "measured.txt"));  // the folder is left as it was
+  const std::string table_before = slurp(dir_ / "part" / "t.csv");
+  const CommandResult again = run(words({chainscope_binary(), args, "-o part/t.csv --work-dir w --finished"}));
+  EXPECT_EQ(again.exit_code, 1);
+  EXPECT_NE(again.err.find("exists"), std::string::npos) << again.err;
+  EXPECT_EQ(slurp(dir_ / "part" / "t.csv"), table_before);  // nothing overwritten
 
   fs::remove(dir_ / "w" / "run00" / "measured.txt");  // seed 1's baseline: its variant goes too
   const CommandResult one = run(words({chainscope_binary(), args, "-o one/t.csv --work-dir w --finished"}));
