@@ -232,6 +232,8 @@ RunSummary Simulation::run(EventSink& sink, const ProgressFn& progress) {
   bus.on_start(info_);
 
   RunProgress p = start_;
+  // Not checkpointed: a resumed run counts the steps of this process.
+  const std::int64_t walked_at_start = w.walked_steps();
   auto emit_frame = [&] {
     const Frame f = w.make_frame(static_cast<std::size_t>(p.frames++));
     p.held_sum += static_cast<double>(w.held_count()) / std::max<std::size_t>(1, sum.grains);
@@ -310,6 +312,7 @@ RunSummary Simulation::run(EventSink& sink, const ProgressFn& progress) {
   sum.awake_fraction = static_cast<double>(w.awake_grain_steps() - p.awake_at_start) /
                        std::max(1.0, static_cast<double>(sum.steps) * static_cast<double>(sum.grains));
   sum.wakes = w.wake_count() - p.wakes_at_start;
+  sum.walked_steps = w.walked_steps() - walked_at_start;
   sum.idle_frames = p.idle_frames;
   sum.idle_frame_contacts = static_cast<std::size_t>(p.idle_contacts);
   sum.memory_bytes = w.memory_bytes();

@@ -10,9 +10,8 @@
 
 namespace chainscope::sim {
 
-void sum_drag(WorldState& s) {
+void sum_drag(WorldState& s, bool all) {
   const BoundaryPairs& bp = s.neighbours.boundary();
-  const bool all = s.all_awake();
   const std::size_t count = all ? bp.size() : s.sets.active_boundary().size();
   s.drag_x = s.drag_y = 0.0;
   for (std::size_t q = 0; q < count; ++q) {
@@ -24,14 +23,13 @@ void sum_drag(WorldState& s) {
   }
 }
 
-void boundary_contacts_range(WorldState& s, std::size_t begin, std::size_t end, bool record, ThreadSlot& slot) {
+void boundary_contacts_range(WorldState& s, bool all, std::size_t begin, std::size_t end, bool record, ThreadSlot& slot) {
   std::vector<ContactEvent>& ev = slot.boundary_events;
   BlowUp& blow = slot.boundary_blow;
   GrainStore& g = s.grains;
   BoundaryPairs& bp = s.neighbours.boundary();
   const double now = s.time();
   const double inv_mass_intruder = s.intruder_mass > 0.0 ? 1.0 / s.intruder_mass : 0.0;
-  const bool all = s.all_awake();
   for (std::size_t q = begin; q < end; ++q) {
     const std::size_t k = all ? q : s.sets.active_boundary()[q];
     const std::uint32_t a = bp.grain[k];

@@ -77,6 +77,11 @@ std::int64_t finish_piece(WorldState& s, std::int64_t begin, std::int64_t end, d
   for (std::int64_t i = 0; i < end - begin; ++i) {
     const std::int64_t q = Down ? end - 1 - i : begin + i;
     const std::int64_t k = All ? q : list[q];
+    // Over every grain with some asleep (docs/performance.md, section 1.2), a sleeper
+    // touches nothing: it stays as it is, as it does off the active list.
+    if constexpr (All && Sleep) {
+      if (asleep[k]) continue;
+    }
     // Gather in a fixed order: pairs where the grain is first, then second, then boundaries.
     // Sleeping pairs keep the forces they had when they fell asleep.
     double fx = 0.0, fy = 0.0, tq = 0.0;

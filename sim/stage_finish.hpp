@@ -9,7 +9,8 @@
 
 namespace chainscope::sim {
 
-// Items [begin, end) of the loop over every grain (All) or over the active list, walked as
+// Items [begin, end) of the loop over every grain (All; sleepers among them are passed
+// over) or over the active list, walked as
 // WorkSplit::walk says for thread `tid` of `threads`; `h` is the half step (0 in the first
 // force evaluation). Returns the lowest grain with a non-finite state (or the largest
 // int64); adds the sleepers that woke to `woke`.

@@ -104,15 +104,17 @@ void even_range(int tid, int threads, std::int64_t n, std::int64_t& begin, std::
 // The whole team, or one thread, for a loop of n items.
 int loop_threads(const WorldState& s, int team, std::int64_t n) { return s.threading.for_items(n) > 1 ? team : 1; }
 
-// The steps of one block on thread `tid` of a team of `team` threads. `fused`: every grain
-// is awake and the team has several threads; then each thread keeps one range of grains for
+// The steps of one block on thread `tid` of a team of `team` threads. `walk`: the loops run
+// over every grain although some sleep (walk_every_grain). `fused`: the loops run over every
+// grain and the team has several threads; then each thread keeps one range of grains for
 // its finish and its next kick, which run back to back with no barrier between them, so a
 // step passes two barriers: [kick, bookkeeping] B [neighbours, pairs, boundaries] C
-// [gathering, finish, next kick]. Otherwise a step passes up to four: B, C, D after the
-// gathering (the wake-ups of the step's events grow the lists the finish walks), and E
-// after the finish (its wake-ups grow the list the next kick walks).
+// [gathering, finish, next kick], and a third, D after the gathering, while some grain
+// sleeps (the wake-ups of the step's events clear asleep flags the finish reads).
+// Otherwise a step passes up to four: B, C, D (the wake-ups also grow the lists the finish
+// walks), and E after the finish (its wake-ups grow the list the next kick walks).
 void block_on_thread(WorldState& s, const TeamSync& sync, int tid, int team, std::int64_t steps, bool record_last,
-                     bool had_blow_up, bool fused, BlockShared& shared) {
+                     bool had_blow_up, bool walk, bool fused, BlockShared& shared) {
   const auto t = static_cast<std::size_t>(tid);
   ThreadSlot& slot = s.slots[t];
   ContactLanes& lanes = s.lanes[t];
@@ -123,8 +125,11 @@ void block_on_thread(WorldState& s, const TeamSync& sync, int tid, int team, std
   double start = omp_get_wtime();
   for (std::int64_t k = 0; k < steps; ++k) {
     const bool record = record_last && k + 1 == steps;
-    const bool all = s.all_awake();
-    const auto n_kick = all ? n_all : static_cast<std::int64_t>(s.sets.awake().size());
+    // The loops run over every grain; some grain sleeps (its bookkeeping runs).
+    const bool all = walk || s.all_awake();
+    const bool sleepers = walk || !all;
+    const auto n_awake = sleepers ? static_cast<std::int64_t>(s.sets.awake().size()) : n_all;
+    const std::int64_t n_kick = all ? n_all : n_awake;
     if (!kicked) {
       const int kt = fused ? team : loop_threads(s, team, n_kick);
       loop_range(s.grain_split, tid, kt, n_kick, begin, end);
@@ -132,8 +137,9 @@ void block_on_thread(WorldState& s, const TeamSync& sync, int tid, int team, std
     }
     kicked = false;
     if (tid == 0) {
-      if (!all) turn_spinners(s);
-      s.awake_grain_steps += n_kick;
+      if (!all) turn_spinners(s);  // over every grain, the kick turns them
+      s.awake_grain_steps += n_awake;
+      if (walk) ++s.walked_steps;
       ++s.step;
       s.kick_drift_intruder();
       shared.rebuild = neighbour_rebuild_due(s);
@@ -144,7 +150,8 @@ void block_on_thread(WorldState& s, const TeamSync& sync, int tid, int team, std
       // The last finish left a non-finite grain: that step is the last one. This step's
       // first half kick has run by now; only its count is taken back.
       if (tid == 0) {
-        s.awake_grain_steps -= n_all;
+        s.awake_grain_steps -= n_awake;
+        if (walk) --s.walked_steps;
         --s.step;
         s.undo_kick_drift_intruder();
       }
@@ -175,7 +182,7 @@ void block_on_thread(WorldState& s, const TeamSync& sync, int tid, int team, std
       bb = own[static_cast<std::size_t>(begin)];
       be = own[static_cast<std::size_t>(end)];
     } else {
-      const auto n_boundary = static_cast<std::int64_t>(boundary_count(s));
+      const auto n_boundary = static_cast<std::int64_t>(boundary_count(s, all));
       const int bt = loop_threads(s, team, n_boundary);
       if (bt == 1) {
         bb = 0;
@@ -184,7 +191,7 @@ void block_on_thread(WorldState& s, const TeamSync& sync, int tid, int team, std
         even_range(tid, bt, n_boundary, bb, be);
       }
     }
-    boundary_contacts_range(s, static_cast<std::size_t>(bb), static_cast<std::size_t>(be), record, slot);
+    boundary_contacts_range(s, all, static_cast<std::size_t>(bb), static_cast<std::size_t>(be), record, slot);
     if (fused) s.pair_split.record(tid, omp_get_wtime() - start);
     sync.wait();  // C: every force is known
     // Every thread reaches the same verdict on a blow-up in the pairs from the same slots:
@@ -196,16 +203,16 @@ void block_on_thread(WorldState& s, const TeamSync& sync, int tid, int team, std
       if (fused) s.pair_split.finish();
       const std::size_t first_event = s.events.size();
       const std::size_t boundary_first = gather_pair_output(s, team);
-      sum_drag(s);
+      sum_drag(s, all);
       s.finish_intruder(h);
-      if (!all) {
-        if (s.sets.unsorted()) sort_events(s, first_event, boundary_first);
+      if (sleepers) {
+        if (!all && s.sets.unsorted()) sort_events(s, first_event, boundary_first);
         s.wakes += s.sets.wake_from_events(s.grains, s.events, first_event, s.neighbours.pairs(), s.neighbours.boundary());
       }
       s.step_records.push_back({s.time(), s.drag_x, s.drag_y, s.events.size()});
       ++shared.done;
     }
-    if (!all) sync.wait();  // D: the sleepers these events woke are in the lists
+    if (sleepers) sync.wait();  // D: the sleepers these events woke are awake and in the lists
     const std::int64_t n_finish = all ? n_all : static_cast<std::int64_t>(s.sets.active().size());
     const int ft = fused ? team : loop_threads(s, team, n_finish);
     loop_range(s.grain_split, tid, ft, n_finish, begin, end);
@@ -239,9 +246,25 @@ void block_on_thread(WorldState& s, const TeamSync& sync, int tid, int team, std
   }
 }
 
+// Whether a block with sleepers runs its loops over every grain (docs/performance.md,
+// section 1.2): while more than `speed.walk_all_above` of the grains are awake, no sleeper
+// touches anything and no force is applied. A sleeper then has v = 0, F = 0 and torque 0,
+// so the kick leaves it where it is (and turns a free spinner as turn_spinners does), its
+// pairs and wall contacts do not touch and stay so, and the finish passes it over: the run
+// is the run of the lists to the last bit, on the plain loops of the all-awake step.
+bool walk_every_grain(const WorldState& s) {
+  if (s.all_awake() || !s.applied_fx.empty()) return false;
+  const std::size_t n = s.grains.size();
+  if (static_cast<double>(s.sets.awake().size()) <= s.speed.walk_all_above * static_cast<double>(n)) return false;
+  for (std::size_t k = 0; k < n; ++k)
+    if (s.grains.asleep[k] && s.contacts[k] != 0) return false;
+  return true;
+}
+
 // Steps of one block (up to the next sleep check) on the threads the world's size is worth.
 std::int64_t run_block(WorldState& s, std::int64_t steps, bool record_last, bool had_blow_up) {
-  const bool all = s.all_awake();
+  const bool walk = walk_every_grain(s);
+  const bool all = walk || s.all_awake();
   const std::int64_t biggest =
       all ? static_cast<std::int64_t>(s.grains.size())
           : static_cast<std::int64_t>(std::max({s.sets.awake().size(), s.sets.active().size(), s.sets.active_pairs().size(),
@@ -253,12 +276,12 @@ std::int64_t run_block(WorldState& s, std::int64_t steps, bool record_last, bool
   s.pair_split.start(team);
   BlockShared shared;
   if (team == 1) {
-    block_on_thread(s, TeamSync{}, 0, 1, steps, record_last, had_blow_up, fused, shared);
+    block_on_thread(s, TeamSync{}, 0, 1, steps, record_last, had_blow_up, walk, fused, shared);
   } else {
     SpinBarrier barrier(team);
     const TeamSync sync{&barrier};
 #pragma omp parallel num_threads(team)
-    block_on_thread(s, sync, omp_get_thread_num(), team, steps, record_last, had_blow_up, fused, shared);
+    block_on_thread(s, sync, omp_get_thread_num(), team, steps, record_last, had_blow_up, walk, fused, shared);
   }
   if (fused) {
     s.grain_split.finish();
@@ -304,9 +327,9 @@ void evaluate_first_forces(WorldState& s, bool record) {
     pair_contacts_range<true>(s, 0, n_pairs, record, slot, s.lanes[0]);
   else
     pair_contacts_range<false>(s, 0, n_pairs, record, slot, s.lanes[0]);
-  boundary_contacts_range(s, 0, boundary_count(s), record, slot);
+  boundary_contacts_range(s, all, 0, boundary_count(s, all), record, slot);
   s.update_history = true;
-  sum_drag(s);
+  sum_drag(s, all);
   s.finish_intruder(0.0);
   const std::size_t boundary_first = gather_pair_output(s, 1);
   if (!all) {

@@ -129,6 +129,9 @@ struct WorldState {
   ActiveSets sets;
   std::int64_t awake_grain_steps = 0;
   std::int64_t wakes = 0;
+  // Steps whose loops ran over every grain while some slept (step_runner.cpp,
+  // walk_every_grain): a statistic of this process, not state (a resumed run counts afresh).
+  std::int64_t walked_steps = 0;
   // False in the first force evaluation: forces from the shear history as it is, not advanced.
   bool update_history = true;
   double drag_x = 0.0, drag_y = 0.0;
