@@ -110,9 +110,8 @@ void print_summary(const sim::RunSummary& s, const sim::RunInfo& info, const sim
   fmt::print("awake fraction {:.3f} ({} wake-ups{}), {:.1f} ns per awake grain-step\n", s.awake_fraction, s.wakes,
              scene.speed.sleep ? "" : "; sleeping off", awake_ns);
   if (s.walked_steps > 0)
-    fmt::print("{} steps ({:.1f} %) over every grain with some asleep (speed.walk_all_above = {})\n", s.walked_steps,
-               100.0 * static_cast<double>(s.walked_steps) / static_cast<double>(std::max<std::int64_t>(1, s.steps)),
-               scene.speed.walk_all_above);
+    fmt::print("{} steps ({:.1f} %) over every grain with some asleep (speed.walk_all)\n", s.walked_steps,
+               100.0 * static_cast<double>(s.walked_steps) / static_cast<double>(std::max<std::int64_t>(1, s.steps)));
   if (!scene.speed.frame_skip)
     fmt::print("frame skip off: {} frames built on steps without a due frame and dropped ({} contacts in them)\n",
                s.idle_frames, s.idle_frame_contacts);

@@ -5,10 +5,9 @@
 # interleaved ROUNDS times, and prints each run's ns per grain-step, awake fraction and ns
 # per awake grain-step, the medians and their ratio.
 #
-#   bash bench/awake_cost.sh GRAINS.csv INTRUDER_X [ROUNDS=5] [DURATION=0.1] [THREADS=2] [RULE=coulomb] [WALK]
+#   bash bench/awake_cost.sh GRAINS.csv INTRUDER_X [ROUNDS=5] [DURATION=0.1] [THREADS=2] [RULE=coulomb] [WALK=true]
 # INTRUDER_X: the intruder's centre x (m) in that state, on y = 0 (front_snapshot.py prints it).
-# WALK: speed.walk_all_above of the runs with sleeping on (docs/performance.md, section 1.2;
-# default: the scene's).
+# WALK: speed.walk_all of the runs with sleeping on (docs/performance.md, section 1.2).
 # Needs a release build (scripts/build.sh); CHAINSCOPE_BIN names another binary.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
@@ -21,15 +20,13 @@ rounds="${3:-5}"
 duration="${4:-0.1}"
 threads="${5:-2}"
 rule="${6:-coulomb}"
-walk="${7:-}"
+walk="${7:-true}"
 [ -f "$state" ] || { echo "GRAINS.csv = $state: no such file" >&2; exit 1; }
 [[ "$intruder_x" =~ $number_pattern ]] || { echo "INTRUDER_X = $intruder_x: expected a number (m)" >&2; exit 1; }
 [[ "$rounds" =~ ^[1-9][0-9]*$ ]] || { echo "ROUNDS = $rounds: expected a whole number >= 1" >&2; exit 1; }
 [[ "$duration" =~ $number_pattern ]] || { echo "DURATION = $duration: expected a number (s)" >&2; exit 1; }
 [[ "$threads" =~ ^[0-9]+$ ]] || { echo "THREADS = $threads: expected a whole number (0: every processor)" >&2; exit 1; }
-[ -z "$walk" ] || [[ "$walk" =~ $number_pattern ]] || { echo "WALK = $walk: expected a number in [0, 1]" >&2; exit 1; }
-walk_set=()
-[ -z "$walk" ] || walk_set=(--set speed.walk_all_above="$walk")
+[[ "$walk" =~ ^(true|false)$ ]] || { echo "WALK = $walk: expected true or false" >&2; exit 1; }
 state="$(cd "$(dirname "$state")" && pwd)/$(basename "$state")"
 bin="${CHAINSCOPE_BIN:-$root/build/release/chainscope}"
 [ -x "$bin" ] || bash "$root/scripts/build.sh" release >/dev/null
@@ -40,7 +37,7 @@ run() {  # $1 = true or false (speed.sleep); prints "ns_per_grain_step awake_fra
   rm -f "$work/run.h5"
   "$bin" simulate "$root/data/scenes/base_case.toml" -o "$work/run.h5" --threads "$threads" \
     --set grains.file="$state" --set "intruder.start=[$intruder_x,0.0]" --set basal.rule="$rule" \
-    --set run.duration="$duration" --set speed.sleep="$1" --set output.frames=false "${walk_set[@]}" > "$work/log" 2>&1 ||
+    --set run.duration="$duration" --set speed.sleep="$1" --set output.frames=false --set speed.walk_all="$walk" > "$work/log" 2>&1 ||
     fail_with_log "chainscope simulate (speed.sleep = $1)" "$work/log" || return 1
   local per awake
   per=$(sed -nE 's/^done: .* ([0-9.]+) ns per grain-step.*/\1/p' "$work/log")
@@ -48,7 +45,7 @@ run() {  # $1 = true or false (speed.sleep); prints "ns_per_grain_step awake_fra
   echo "$per $awake"
 }
 
-echo "state $state, intruder at x = $intruder_x m, $duration s, $threads threads, basal.rule = $rule${walk:+, speed.walk_all_above = $walk}"
+echo "state $state, intruder at x = $intruder_x m, $duration s, $threads threads, basal.rule = $rule, speed.walk_all = $walk"
 on_awake=()
 off_awake=()
 for ((k = 1; k <= rounds; k++)); do

@@ -246,16 +246,23 @@ void block_on_thread(WorldState& s, const TeamSync& sync, int tid, int team, std
   }
 }
 
+// Above this share of the grains awake over T, the threads a loop over every grain runs on,
+// a step with sleepers is faster over every grain than over the lists (docs/performance.md,
+// section 4.2: the crossing is near 0.52 on one thread, 0.15-0.25 on two, where the lists'
+// loops of fewer than 4,096 items run on one thread).
+constexpr double kWalkAllAboveOnOneThread = 0.5;
+
 // Whether a block with sleepers runs its loops over every grain (docs/performance.md,
-// section 1.2): while more than `speed.walk_all_above` of the grains are awake, no sleeper
-// touches anything and no force is applied. A sleeper then has v = 0, F = 0 and torque 0,
+// section 1.2): `speed.walk_all` is on, more than kWalkAllAboveOnOneThread / T of the grains
+// are awake, no sleeper touches anything and no force is applied. A sleeper then has v = 0, F = 0 and torque 0,
 // so the kick leaves it where it is (and turns a free spinner as turn_spinners does), its
 // pairs and wall contacts do not touch and stay so, and the finish passes it over: the run
 // is the run of the lists to the last bit, on the plain loops of the all-awake step.
 bool walk_every_grain(const WorldState& s) {
-  if (s.all_awake() || !s.applied_fx.empty()) return false;
+  if (!s.speed.walk_all || s.all_awake() || !s.applied_fx.empty()) return false;
   const std::size_t n = s.grains.size();
-  if (static_cast<double>(s.sets.awake().size()) <= s.speed.walk_all_above * static_cast<double>(n)) return false;
+  const int threads = s.threading.for_items(static_cast<std::int64_t>(n));
+  if (static_cast<double>(s.sets.awake().size()) * threads <= kWalkAllAboveOnOneThread * static_cast<double>(n)) return false;
   for (std::size_t k = 0; k < n; ++k)
     if (s.grains.asleep[k] && s.contacts[k] != 0) return false;
   return true;

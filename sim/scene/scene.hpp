@@ -124,7 +124,7 @@ struct Scene {
     double sleep_speed{};
     double sleep_delay{};
     double sleep_creep_speed{};
-    double walk_all_above{};  // awake share above which a step with sleepers walks every grain
+    bool walk_all{};  // a step with sleepers may walk every grain (the same run)
     bool skin_rebuild{};
     bool frictionless_skip{};
     bool basal_skip{};

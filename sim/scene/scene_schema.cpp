@@ -251,12 +251,11 @@ const std::vector<SceneKey>& scene_keys() {
                "|F_c| t_c / m stays at or below this",
        .note = "0 sleeps only grains without contact force",
        .comment = "m/s, \"stop\"/\"creep\": mean creep speed |F_c| creep_time / m of a still grain"},
-      {.kind = Number{KEY(speed.walk_all_above), 0.5, Bound{0, true, 1, true}},
-       .help = "while more than this share of the grains is awake and no sleeper touches anything, the step "
-               "runs its loops over every grain, the sleepers included (the same run, to the last bit)",
-       .note = "a share of the grains; 1: always over the awake lists",
+      {.kind = Flag{KEY(speed.walk_all), true},
+       .help = "while enough grains are awake and no sleeper touches anything, the step runs its loops over every "
+               "grain, sleepers included (the same run, to the last bit); false: always over the awake lists",
        .more = "`docs/performance.md`, section 1.2",
-       .comment = "awake share above which a step with sleepers walks every grain"},
+       .comment = "a step with sleepers may walk every grain (the same run)"},
       {.kind = Flag{KEY(speed.skin_rebuild), true}, .help = "false: rebuild the neighbour list on every step",
        .comment = "false: rebuild the neighbour list every step"},
       {.kind = Flag{KEY(speed.frictionless_skip), true},

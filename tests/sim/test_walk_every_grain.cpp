@@ -1,6 +1,6 @@
 // A step with sleepers may run its loops over every grain instead of the awake lists
-// (`speed.walk_all_above`, docs/performance.md, section 1.2) while no sleeper touches
-// anything: the run must be the lists' run to the last bit, on one thread and on two.
+// (`speed.walk_all`, docs/performance.md, section 1.2) while no sleeper touches anything:
+// the run must be the lists' run to the last bit, on one thread and on two.
 #include <gtest/gtest.h>
 
 #include "common/same_run.hpp"
@@ -25,10 +25,10 @@ struct Collected final : sim::EventSink {
   void on(const sim::DragSampled& e) override { drags.push_back(e.sample); }
 };
 
-// The intruder pushed at 50 mm/s into a 100 mm cell of about 500 grains for 0.03 s, with
-// sleeping on: under "creep" the grains that touch nothing fall asleep during the
-// relaxation, and the front wakes some of them.
-Scene pushed_cell(sim::BasalRule rule, double walk_all_above) {
+// The intruder pushed at 50 mm/s into a 100 mm cell of about 500 grains at phi = 0.8 for
+// 0.03 s, with sleeping on: under "creep" the grains that touch nothing fall asleep during
+// the relaxation (about half of them), and the front wakes some of them.
+Scene pushed_cell(sim::BasalRule rule, bool walk_all) {
   Scene s;
   s.cell.width = s.cell.height = 0.1;
   s.intruder.start = {-0.03, 0.0};
@@ -38,9 +38,10 @@ Scene pushed_cell(sim::BasalRule rule, double walk_all_above) {
   s.run.relax_time = 0.005;
   s.run.frame_interval = 0.005;
   s.run.drag_interval = 0.0007;
+  s.grains.packing_fraction = 0.8;
   s.basal.rule = rule;
   s.speed.sleep = true;
-  s.speed.walk_all_above = walk_all_above;
+  s.speed.walk_all = walk_all;
   return s;
 }
 
@@ -62,7 +63,7 @@ void expect_same_run(const Collected& a, const Collected& b) {
 }
 
 TEST(WalkEveryGrain, UnderCreepTheWalkOverEveryGrainIsTheListsRunToTheLastBit) {
-  const Collected lists = simulate(pushed_cell(sim::BasalRule::kCreep, 1.0), 1);
+  const Collected lists = simulate(pushed_cell(sim::BasalRule::kCreep, false), 1);
   EXPECT_EQ(lists.summary.walked_steps, 0);
   // Some grains sleep and some sleepers wake while the front advances.
   EXPECT_LT(lists.summary.awake_fraction, 0.95);
@@ -70,37 +71,39 @@ TEST(WalkEveryGrain, UnderCreepTheWalkOverEveryGrainIsTheListsRunToTheLastBit) {
   EXPECT_GT(lists.summary.wakes, 20);
   for (const int threads : {1, 2}) {
     SCOPED_TRACE(threads == 1 ? "one thread" : "two threads");
-    const Collected walk = simulate(pushed_cell(sim::BasalRule::kCreep, 0.0), threads);
-    // Nearly every step walks every grain (the first blocks of the relaxation have none asleep yet).
-    EXPECT_GT(walk.summary.walked_steps, walk.summary.steps * 9 / 10);
+    const Collected walk = simulate(pushed_cell(sim::BasalRule::kCreep, true), threads);
+    // About half the steps on one thread, three quarters on two (more than 0.5 / T awake).
+    EXPECT_GT(walk.summary.walked_steps, walk.summary.steps / 3);
     expect_same_run(lists, walk);
-    // Above the share awake in this run, the lists again.
-    const Collected high = simulate(pushed_cell(sim::BasalRule::kCreep, 0.99), threads);
-    EXPECT_EQ(high.summary.walked_steps, 0);
-    expect_same_run(lists, high);
   }
 }
 
-// Two grains at rest, touching by `overlap` (none if negative: apart), and a third that
-// keeps moving once all three have fallen asleep: it is the one awake grain, and the step
-// walks every grain only while the sleepers touch nothing.
+// Two grains at rest, touching by `overlap` (none if negative: apart), and three that keep
+// moving once all five have fallen asleep: more than half the grains are awake (on one
+// thread the step walks every grain from there), and it walks only while the sleepers
+// touch nothing.
 std::int64_t walked_steps_beside(double overlap) {
   const double r = 0.002;
-  std::vector<sim::GrainInit> g{{0.0, 0.0, r, 0, 0, 0}, {2 * r - overlap, 0.0, r, 0, 0, 0}, {0.0, 0.03, r, 0, 0, 0}};
+  std::vector<sim::GrainInit> g{{0.0, 0.0, r, 0, 0, 0},
+                                {2 * r - overlap, 0.0, r, 0, 0, 0},
+                                {-0.02, 0.03, r, 0, 0, 0},
+                                {0.0, 0.03, r, 0, 0, 0},
+                                {0.02, 0.03, r, 0, 0, 0}};
   Scene s = testing::isolated_scene(0.08);
   s.basal.scale = 1.0;
   s.basal.rule = sim::BasalRule::kCoulomb;  // holds the touching pair with its load
   s.speed.sleep = true;
   s.speed.sleep_speed = 0.0;
   s.speed.sleep_delay = 2e-4;
-  s.speed.walk_all_above = 0.0;
   sim::World w(s, g, 3.2e-6);
   w.initialize(true);
   for (int k = 0; k < 400; ++k) w.step(false);
-  EXPECT_EQ(w.asleep_count(), 3u);
+  EXPECT_EQ(w.asleep_count(), 5u);
   EXPECT_EQ(w.walked_steps(), 0);  // nobody awake
-  w.wake(2);
-  w.grains().vx[2] = 0.3;
+  for (const std::size_t k : {2u, 3u, 4u}) {
+    w.wake(k);
+    w.grains().vx[k] = 0.3;
+  }
   for (int k = 0; k < 2000; ++k) w.step(false);
   EXPECT_EQ(w.grains().asleep[0] + w.grains().asleep[1], 2);
   return w.walked_steps();
