@@ -254,10 +254,11 @@ constexpr double kWalkAllAboveOnOneThread = 0.5;
 
 // Whether a block with sleepers runs its loops over every grain (docs/performance.md,
 // section 1.2): `speed.walk_all` is on, more than kWalkAllAboveOnOneThread / T of the grains
-// are awake, no sleeper touches anything and no force is applied. A sleeper then has v = 0, F = 0 and torque 0,
-// so the kick leaves it where it is (and turns a free spinner as turn_spinners does), its
-// pairs and wall contacts do not touch and stay so, and the finish passes it over: the run
-// is the run of the lists to the last bit, on the plain loops of the all-awake step.
+// are awake, no sleeper touches anything and no force is applied. A sleeper then has v = 0,
+// F = 0 and torque 0, so the kick leaves it where it is (and turns a free spinner as
+// turn_spinners does), its pairs and wall contacts do not touch and stay so, and the finish
+// passes it over: the run is the run of the lists to the last bit, on the plain loops of
+// the all-awake step.
 bool walk_every_grain(const WorldState& s) {
   if (!s.speed.walk_all || s.all_awake() || !s.applied_fx.empty()) return false;
   const std::size_t n = s.grains.size();

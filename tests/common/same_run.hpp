@@ -6,6 +6,7 @@
 #include <cstring>
 #include <vector>
 
+#include "sim/model/event_sink.hpp"
 #include "sim/model/frame.hpp"
 
 namespace chainscope::testing {
@@ -46,6 +47,23 @@ inline void expect_same_drags(const std::vector<sim::DragSample>& a, const std::
     EXPECT_EQ(a[k].force[1], b[k].force[1]) << "drag sample " << k;
     EXPECT_EQ(a[k].force_max, b[k].force_max) << "drag sample " << k;
   }
+}
+
+// Everything a run hands on, copied.
+struct CollectedRun final : sim::EventSink {
+  std::vector<sim::Frame> frames;
+  std::vector<sim::ContactEvent> events;
+  std::vector<sim::DragSample> drags;
+  void on(const sim::FrameReady& e) override { frames.push_back(e.frame); }
+  void on(const sim::ContactMade& e) override { events.push_back(e.event); }
+  void on(const sim::ContactBroken& e) override { events.push_back(e.event); }
+  void on(const sim::DragSampled& e) override { drags.push_back(e.sample); }
+};
+
+inline void expect_same_run(const CollectedRun& a, const CollectedRun& b) {
+  expect_same_frames(a.frames, b.frames);
+  expect_same_events(a.events, b.events);
+  expect_same_drags(a.drags, b.drags);
 }
 
 }  // namespace chainscope::testing

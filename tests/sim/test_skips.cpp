@@ -139,16 +139,8 @@ TEST(Skips, SleepingListsGrownInPlaceEqualFreshOnes) {
 namespace chainscope {
 namespace {
 
-// Everything a run hands on, copied.
-struct Collected final : sim::EventSink {
-  std::vector<sim::Frame> frames;
-  std::vector<sim::ContactEvent> events;
-  std::vector<sim::DragSample> drags;
-  void on(const sim::FrameReady& e) override { frames.push_back(e.frame); }
-  void on(const sim::ContactMade& e) override { events.push_back(e.event); }
-  void on(const sim::ContactBroken& e) override { events.push_back(e.event); }
-  void on(const sim::DragSampled& e) override { drags.push_back(e.sample); }
-};
+using testing::expect_same_run;
+using Collected = testing::CollectedRun;
 
 // The intruder pushed at 50 mm/s through a 100 mm cell of about 500 grains for 0.02 s
 // (6,250 steps): frames every 1,563 steps (longer than Simulation::run's blocks of 1,024),
@@ -171,12 +163,6 @@ Collected simulate(bool sleep, bool frame_skip, int threads) {
   Collected c;
   simulation.run(c);
   return c;
-}
-
-void expect_same_run(const Collected& a, const Collected& b) {
-  testing::expect_same_frames(a.frames, b.frames);
-  testing::expect_same_events(a.events, b.events);
-  testing::expect_same_drags(a.drags, b.drags);
 }
 
 // speed.frame_skip = false records forces and builds a frame on every step, and steps the

@@ -202,5 +202,42 @@ TEST(Sleeping, FrozenContactForcesStayInTheFramesAndSurviveARebuild) {
   EXPECT_EQ(w.grains().asleep[0] + w.grains().asleep[1], 2);
 }
 
+// Under "creep" along the path, a sleeper woken by a contact starts from what the path keeps
+// of it (held, the last step's force zero, v = 0): exactly the state of a grain that stayed
+// awake at rest, so both move on alike, to the last bit, until one of them could sleep again.
+TEST(Sleeping, UnderCreepAlongThePathAWokenSleeperMovesAsTheGrainThatStayedAwake) {
+  const double r = 0.002;
+  // A at rest; B 1 mm away, sliding into it at 1 m/s (above v': it never sleeps first), hard
+  // enough that A breaks out of creep on the first step of the contact, where the path
+  // times the break-out of a grain that was stopped (docs/physics.md, section 6.3).
+  const std::vector<GrainInit> g{{0.0, 0.0, r, 0, 0, 0}, {-2 * r - 1e-3, 0.0, r, 1.0, 0, 0}};
+  const auto scene = [](bool sleep) {
+    Scene s = sleep_scene(sleep, true);
+    s.basal.rule = sim::BasalRule::kCreep;
+    s.basal.creep_crossing = sim::CreepCrossing::kPath;
+    return s;
+  };
+  World on(scene(true), g, 3.2e-6), off(scene(false), g, 3.2e-6);
+  on.initialize(true);
+  off.initialize(true);
+  bool slept = false, woke = false;
+  int compared = 0;
+  for (int k = 1; k <= 20000; ++k) {
+    on.step(false);
+    off.step(false);
+    slept = slept || on.grains().asleep[0];
+    if (slept && !on.grains().asleep[0]) woke = true;
+    if (woke && on.asleep_count() > 0) break;  // a grain fell asleep again: sleeping's own error from here
+    ASSERT_EQ(on.grains().x[0], off.grains().x[0]) << "step " << k;
+    ASSERT_EQ(on.grains().vx[0], off.grains().vx[0]) << "step " << k;
+    ASSERT_EQ(on.grains().x[1], off.grains().x[1]) << "step " << k;
+    ASSERT_EQ(on.grains().vx[1], off.grains().vx[1]) << "step " << k;
+    compared += woke;
+  }
+  ASSERT_TRUE(woke);
+  EXPECT_GT(compared, 100);
+  EXPECT_GT(on.grains().x[0], 1e-5);  // A was pushed along
+}
+
 }  // namespace
 }  // namespace chainscope

@@ -13,16 +13,10 @@ namespace {
 
 using sim::Scene;
 
-// Everything a run hands on, copied, and its summary.
-struct Collected final : sim::EventSink {
-  std::vector<sim::Frame> frames;
-  std::vector<sim::ContactEvent> events;
-  std::vector<sim::DragSample> drags;
+// Everything a run hands on, and its summary.
+struct Collected {
+  testing::CollectedRun run;
   sim::RunSummary summary;
-  void on(const sim::FrameReady& e) override { frames.push_back(e.frame); }
-  void on(const sim::ContactMade& e) override { events.push_back(e.event); }
-  void on(const sim::ContactBroken& e) override { events.push_back(e.event); }
-  void on(const sim::DragSampled& e) override { drags.push_back(e.sample); }
 };
 
 // The intruder pushed at 50 mm/s into a 100 mm cell of about 500 grains at phi = 0.8 for
@@ -49,14 +43,12 @@ Collected simulate(const Scene& s, int threads) {
   sim::Simulation simulation(s, "", threads, 64);  // every loop in parallel from 64 items on
   simulation.prepare();
   Collected c;
-  c.summary = simulation.run(c);
+  c.summary = simulation.run(c.run);
   return c;
 }
 
 void expect_same_run(const Collected& a, const Collected& b) {
-  testing::expect_same_frames(a.frames, b.frames);
-  testing::expect_same_events(a.events, b.events);
-  testing::expect_same_drags(a.drags, b.drags);
+  testing::expect_same_run(a.run, b.run);
   EXPECT_EQ(a.summary.awake_fraction, b.summary.awake_fraction);
   EXPECT_EQ(a.summary.wakes, b.summary.wakes);
   EXPECT_EQ(a.summary.neighbour_builds, b.summary.neighbour_builds);
