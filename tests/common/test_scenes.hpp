@@ -1,5 +1,6 @@
 // Small scenes for physics tests: the base case's materials in a cell with no intruder and
-// no floor friction unless a test turns them on.
+// no floor friction unless a test turns them on, and a small cell with the intruder pushed
+// through it.
 #pragma once
 #include <cmath>
 #include <random>
@@ -18,6 +19,22 @@ inline sim::Scene isolated_scene(double cell = 0.1) {
   s.intruder.enabled = false;
   s.basal.scale = 0.0;
   s.run.duration = 1.0;
+  return s;
+}
+
+// The intruder pushed at 50 mm/s from x = `start_x` to 40 mm through a 100 mm cell of the
+// base case's packing (about 500 grains) for `duration` s, after 5 ms of relaxation; a frame
+// every 5 ms, a drag sample every 0.7 ms.
+inline sim::Scene pushed_cell_scene(double start_x, double duration) {
+  sim::Scene s;
+  s.cell.width = s.cell.height = 0.1;
+  s.intruder.start = {start_x, 0.0};
+  s.intruder.end = {0.04, 0.0};
+  s.intruder.speed = 0.05;
+  s.run.duration = duration;
+  s.run.relax_time = 0.005;
+  s.run.frame_interval = 0.005;
+  s.run.drag_interval = 0.0007;
   return s;
 }
 

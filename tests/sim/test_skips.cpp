@@ -147,15 +147,7 @@ using Collected = testing::CollectedRun;
 // drag samples every 219. `threads` 2 with every loop in parallel: the all-awake steps run
 // in World::advance's one-region blocks.
 Collected simulate(bool sleep, bool frame_skip, int threads) {
-  Scene s;
-  s.cell.width = s.cell.height = 0.1;
-  s.intruder.start = {-0.04, 0.0};
-  s.intruder.end = {0.04, 0.0};
-  s.intruder.speed = 0.05;
-  s.run.duration = 0.02;
-  s.run.relax_time = 0.005;
-  s.run.frame_interval = 0.005;
-  s.run.drag_interval = 0.0007;
+  Scene s = testing::pushed_cell_scene(-0.04, 0.02);
   s.speed.sleep = sleep;
   s.speed.frame_skip = frame_skip;
   sim::Simulation simulation(s, "", threads, 64);  // every loop in parallel from 64 items on

@@ -23,15 +23,7 @@ struct Collected {
 // 0.03 s, with sleeping on: under "creep" the grains that touch nothing fall asleep during
 // the relaxation (about half of them), and the front wakes some of them.
 Scene pushed_cell(sim::BasalRule rule, bool walk_all) {
-  Scene s;
-  s.cell.width = s.cell.height = 0.1;
-  s.intruder.start = {-0.03, 0.0};
-  s.intruder.end = {0.04, 0.0};
-  s.intruder.speed = 0.05;
-  s.run.duration = 0.03;
-  s.run.relax_time = 0.005;
-  s.run.frame_interval = 0.005;
-  s.run.drag_interval = 0.0007;
+  Scene s = testing::pushed_cell_scene(-0.03, 0.03);
   s.grains.packing_fraction = 0.8;
   s.basal.rule = rule;
   s.speed.sleep = true;
