@@ -95,9 +95,9 @@ std::int64_t walked_steps_beside(double overlap) {
 
 TEST(WalkEveryGrain, SleepersThatTouchKeepTheLists) {
   EXPECT_EQ(walked_steps_beside(2e-7), 0);
-  // The same grains apart: the sleepers touch nothing, and every step after the next sleep
-  // check (within 128 steps) walks them.
-  EXPECT_GE(walked_steps_beside(-1e-4), 2000 - 128);
+  // The same grains apart: the sleepers touch nothing, and every step from the wake-ups on
+  // walks them (each World::step is a block of its own, decided afresh).
+  EXPECT_EQ(walked_steps_beside(-1e-4), 2000);
 }
 
 }  // namespace
