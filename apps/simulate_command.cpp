@@ -109,6 +109,12 @@ void print_summary(const sim::RunSummary& s, const sim::RunInfo& info, const sim
   const double awake_ns = s.awake_fraction > 0.0 ? s.ns_per_grain_step / s.awake_fraction : 0.0;
   fmt::print("awake fraction {:.3f} ({} wake-ups{}), {:.1f} ns per awake grain-step\n", s.awake_fraction, s.wakes,
              scene.speed.sleep ? "" : "; sleeping off", awake_ns);
+  // What a step did, on average over the steps of this process.
+  const auto per_step = [&](std::int64_t n) {
+    return static_cast<double>(n) / static_cast<double>(std::max<std::int64_t>(1, s.work.steps));
+  };
+  fmt::print("per step: {:.0f} grains finished, {:.0f} grain pairs tested, {:.0f} contacts evaluated\n",
+             per_step(s.work.grains_finished), per_step(s.work.pairs_tested), per_step(s.work.contacts_evaluated));
   if (s.walked_steps > 0)
     fmt::print("{} steps ({:.1f} %) over every grain with some asleep (speed.walk_all)\n", s.walked_steps,
                100.0 * static_cast<double>(s.walked_steps) / static_cast<double>(std::max<std::int64_t>(1, s.steps)));

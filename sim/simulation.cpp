@@ -234,6 +234,7 @@ RunSummary Simulation::run(EventSink& sink, const ProgressFn& progress) {
   RunProgress p = start_;
   // Not checkpointed: a resumed run counts the steps of this process.
   const std::int64_t walked_at_start = w.walked_steps();
+  const StepWork work_at_start = w.work();
   auto emit_frame = [&] {
     const Frame f = w.make_frame(static_cast<std::size_t>(p.frames++));
     p.held_sum += static_cast<double>(w.held_count()) / std::max<std::size_t>(1, sum.grains);
@@ -313,6 +314,7 @@ RunSummary Simulation::run(EventSink& sink, const ProgressFn& progress) {
                        std::max(1.0, static_cast<double>(sum.steps) * static_cast<double>(sum.grains));
   sum.wakes = w.wake_count() - p.wakes_at_start;
   sum.walked_steps = w.walked_steps() - walked_at_start;
+  sum.work = w.work() - work_at_start;
   sum.idle_frames = p.idle_frames;
   sum.idle_frame_contacts = static_cast<std::size_t>(p.idle_contacts);
   sum.memory_bytes = w.memory_bytes();

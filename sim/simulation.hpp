@@ -42,6 +42,7 @@ struct RunSummary {
   double awake_fraction = 1.0;       // integrated grain-steps over all grain-steps (1 without sleeping)
   std::int64_t wakes = 0;            // sleepers woken
   std::int64_t walked_steps = 0;     // steps whose loops ran over every grain while some slept (this process)
+  StepWork work;                     // the work of this process's steps (World::work)
   // speed.frame_skip = false: frames built on steps no frame was due, and dropped, and the
   // contacts they held
   std::int64_t idle_frames = 0;

@@ -9,7 +9,7 @@
 namespace chainscope::sim {
 
 template <bool All>
-void pair_contacts_range(WorldState& s, std::int64_t begin, std::int64_t end, bool record, ThreadSlot& slot,
+std::int64_t pair_contacts_range(WorldState& s, std::int64_t begin, std::int64_t end, bool record, ThreadSlot& slot,
                          ContactLanes& l) {
   std::vector<ContactEvent>& ev = slot.events;
   BlowUp& blow = slot.blow;
@@ -39,6 +39,7 @@ void pair_contacts_range(WorldState& s, std::int64_t begin, std::int64_t end, bo
   double* __restrict pfy = p.fy.data();
   double* __restrict pti = p.torque_i.data();
   double* __restrict ptj = p.torque_j.data();
+  std::int64_t evaluated = 0;
   // Blocks of pairs in three passes: (1) the distance test, contact events, and the
   // touching pairs' inputs gathered into lanes; (2) the contact law on the lanes;
   // (3) the results scattered to the pairs. Every pair gets the same operations, in the
@@ -89,6 +90,7 @@ void pair_contacts_range(WorldState& s, std::int64_t begin, std::int64_t end, bo
     }
     if (c == 0) continue;
     l.count = c;
+    evaluated += c;
     contact_lanes(law, l, history_dt);
     for (c = 0; c < l.count; ++c) {
       const std::uint32_t k = l.pair[c];
@@ -110,9 +112,10 @@ void pair_contacts_range(WorldState& s, std::int64_t begin, std::int64_t end, bo
       }
     }
   }
+  return evaluated;
 }
 
-template void pair_contacts_range<true>(WorldState&, std::int64_t, std::int64_t, bool, ThreadSlot&, ContactLanes&);
-template void pair_contacts_range<false>(WorldState&, std::int64_t, std::int64_t, bool, ThreadSlot&, ContactLanes&);
+template std::int64_t pair_contacts_range<true>(WorldState&, std::int64_t, std::int64_t, bool, ThreadSlot&, ContactLanes&);
+template std::int64_t pair_contacts_range<false>(WorldState&, std::int64_t, std::int64_t, bool, ThreadSlot&, ContactLanes&);
 
 }  // namespace chainscope::sim

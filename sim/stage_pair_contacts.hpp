@@ -19,8 +19,9 @@ inline void count_contact(WorldState& s, std::uint32_t grain, int change) {
 // the calling thread's slot (in pair order), `lanes` the thread's contact lanes. Pairs
 // that touch get the contact law of sim/contact_lanes.hpp; pairs that stop touching lose
 // their history and forces. `record` keeps the normal and tangential force for a frame.
+// Returns how many touching pairs the contact law evaluated.
 template <bool All>
-void pair_contacts_range(WorldState& s, std::int64_t begin, std::int64_t end, bool record, ThreadSlot& slot,
+std::int64_t pair_contacts_range(WorldState& s, std::int64_t begin, std::int64_t end, bool record, ThreadSlot& slot,
                          ContactLanes& lanes);
 // Candidate pairs of the loop: every pair, or the active ones.
 inline std::int64_t pair_count(const WorldState& s, bool all) {

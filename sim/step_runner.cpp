@@ -32,6 +32,7 @@ struct BlockShared {
   bool rebuild = false;  // the neighbour list is due for a rebuild (before the grains' own displacement)
   bool stop = false;     // a blow-up ended the block
   std::int64_t done = 0;
+  StepWork work;         // thread 0's counts of the block (the contacts: each thread's slot)
 };
 
 // Over the first `threads` slots: the largest grain displacement^2 of the kick, the lowest
@@ -122,6 +123,7 @@ void block_on_thread(WorldState& s, const TeamSync& sync, int tid, int team, std
   const double h = 0.5 * s.dt;
   std::int64_t begin = 0, end = 0;  // this thread's grains of its last kick or finish
   bool kicked = false;              // the kick of this step ran after the last finish
+  StepWork work;                    // kept here, written once at the end of the block
   double start = omp_get_wtime();
   for (std::int64_t k = 0; k < steps; ++k) {
     const bool record = record_last && k + 1 == steps;
@@ -172,10 +174,8 @@ void block_on_thread(WorldState& s, const TeamSync& sync, int tid, int team, std
     const int pt = fused ? team : loop_threads(s, team, n_pairs);
     std::int64_t pb, pe;
     loop_range(s.pair_split, tid, pt, n_pairs, pb, pe);
-    if (all)
-      pair_contacts_range<true>(s, pb, pe, record, slot, lanes);
-    else
-      pair_contacts_range<false>(s, pb, pe, record, slot, lanes);
+    work.contacts_evaluated += all ? pair_contacts_range<true>(s, pb, pe, record, slot, lanes)
+                                   : pair_contacts_range<false>(s, pb, pe, record, slot, lanes);
     std::int64_t bb, be;
     if (fused) {
       const HotArray<std::uint32_t>& own = s.neighbours.boundary().grain_begin;
@@ -215,6 +215,11 @@ void block_on_thread(WorldState& s, const TeamSync& sync, int tid, int team, std
     if (sleepers) sync.wait();  // D: the sleepers these events woke are awake and in the lists
     const std::int64_t n_finish = all ? n_all : static_cast<std::int64_t>(s.sets.active().size());
     const int ft = fused ? team : loop_threads(s, team, n_finish);
+    if (tid == 0) {
+      ++work.steps;
+      work.pairs_tested += n_pairs;
+      work.grains_finished += n_finish;
+    }
     loop_range(s.grain_split, tid, ft, n_finish, begin, end);
     slot.woke = 0;
     slot.bad = all ? finish_range<true>(s, tid, ft, begin, end, h, slot.woke)
@@ -244,6 +249,8 @@ void block_on_thread(WorldState& s, const TeamSync& sync, int tid, int team, std
     sync.wait();  // the lists of the next step are in place
     if (shared.stop) break;
   }
+  slot.contacts = work.contacts_evaluated;
+  if (tid == 0) shared.work = work;
 }
 
 // Above this share of the grains awake over T, the threads a loop over every grain runs on,
@@ -295,6 +302,9 @@ std::int64_t run_block(WorldState& s, std::int64_t steps, bool record_last, bool
     s.grain_split.finish();
     note_non_finite(s, lowest_non_finite(s, team));
   }
+  shared.work.contacts_evaluated = 0;
+  for (int t = 0; t < team; ++t) shared.work.contacts_evaluated += s.slots[static_cast<std::size_t>(t)].contacts;
+  s.work += shared.work;
   return shared.done;
 }
 

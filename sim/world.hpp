@@ -91,6 +91,7 @@ class World {
   std::int64_t awake_grain_steps() const { return s_.awake_grain_steps; }
   std::int64_t wake_count() const { return s_.wakes; }
   std::int64_t walked_steps() const { return s_.walked_steps; }
+  const StepWork& work() const { return s_.work; }  // what the steps of this process did
 
   // Wakes a sleeping grain (before its state is changed from outside, e.g. by a test).
   void wake(std::size_t grain);

@@ -71,6 +71,7 @@ struct alignas(64) ThreadSlot {
   double max_disp2 = 0.0;  // largest grain displacement^2 of the thread's kick range
   std::int64_t bad = 0;    // lowest non-finite grain of the thread's finish range
   std::int64_t woke = 0;   // sleepers woken in the thread's finish range
+  std::int64_t contacts = 0;  // contacts the thread's pair ranges evaluated in the last block
   // Empties the pair outputs, writing only what is not empty already: then in a step
   // without events the lines that the other threads read stay in every cache.
   void clear_pair_output() {
@@ -78,6 +79,31 @@ struct alignas(64) ThreadSlot {
     if (blow.detected) blow.detected = false;
     if (!boundary_events.empty()) boundary_events.clear();
     if (boundary_blow.detected) boundary_blow.detected = false;
+  }
+};
+
+// The work of the steps, summed over them: grains the finish took (awake grains and the
+// sleepers they touch, or every grain), candidate grain pairs the pair loop tested, and
+// touching grain pairs the contact law evaluated. A statistic of this process, not state
+// (a resumed run counts afresh), as WorldState::walked_steps.
+struct StepWork {
+  std::int64_t steps = 0;
+  std::int64_t grains_finished = 0;
+  std::int64_t pairs_tested = 0;
+  std::int64_t contacts_evaluated = 0;
+  StepWork& operator+=(const StepWork& o) {
+    steps += o.steps;
+    grains_finished += o.grains_finished;
+    pairs_tested += o.pairs_tested;
+    contacts_evaluated += o.contacts_evaluated;
+    return *this;
+  }
+  friend StepWork operator-(StepWork a, const StepWork& b) {
+    a.steps -= b.steps;
+    a.grains_finished -= b.grains_finished;
+    a.pairs_tested -= b.pairs_tested;
+    a.contacts_evaluated -= b.contacts_evaluated;
+    return a;
   }
 };
 
@@ -132,6 +158,7 @@ struct WorldState {
   // Steps whose loops ran over every grain while some slept (step_runner.cpp,
   // walk_every_grain): a statistic of this process, not state (a resumed run counts afresh).
   std::int64_t walked_steps = 0;
+  StepWork work;
   // False in the first force evaluation: forces from the shear history as it is, not advanced.
   bool update_history = true;
   double drag_x = 0.0, drag_y = 0.0;
