@@ -3,7 +3,8 @@
 # integrated (docs/performance.md, section 4.2): runs a state of the base case (a grain
 # file, such as the compacted front of bench/front_snapshot.py) with speed.sleep on and off,
 # interleaved ROUNDS times, and prints each run's ns per grain-step, awake fraction and ns
-# per awake grain-step, the medians and their ratio.
+# per awake grain-step, the work of a mean step (grains finished, pairs tested, contacts
+# evaluated), the medians and their ratio.
 #
 #   bash bench/awake_cost.sh GRAINS.csv INTRUDER_X [ROUNDS=5] [DURATION=0.1] [THREADS=2] [RULE=coulomb] [WALK=true]
 # INTRUDER_X: the intruder's centre x (m) in that state, on y = 0 (front_snapshot.py prints it).
@@ -33,16 +34,17 @@ bin="${CHAINSCOPE_BIN:-$root/build/release/chainscope}"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 
-run() {  # $1 = true or false (speed.sleep); prints "ns_per_grain_step awake_fraction ns_per_awake_grain_step"
+run() {  # $1 = true or false (speed.sleep); prints "ns_per_grain_step awake_fraction ns_per_awake_grain_step WORK"
   rm -f "$work/run.h5"
   "$bin" simulate "$root/data/scenes/base_case.toml" -o "$work/run.h5" --threads "$threads" \
     --set grains.file="$state" --set "intruder.start=[$intruder_x,0.0]" --set basal.rule="$rule" \
     --set run.duration="$duration" --set speed.sleep="$1" --set output.frames=false --set speed.walk_all="$walk" > "$work/log" 2>&1 ||
     fail_with_log "chainscope simulate (speed.sleep = $1)" "$work/log" || return 1
-  local per awake
+  local per awake load
   per=$(sed -nE 's/^done: .* ([0-9.]+) ns per grain-step.*/\1/p' "$work/log")
   awake=$(sed -nE 's/^awake fraction ([0-9.]+) .* ([0-9.]+) ns per awake grain-step$/\1 \2/p' "$work/log")
-  echo "$per $awake"
+  load=$(sed -nE 's/^per step: ([0-9]+) grains finished, ([0-9]+) grain pairs tested, ([0-9]+) contacts evaluated$/\1\/\2\/\3/p' "$work/log")
+  echo "$per $awake $load"
 }
 
 echo "state $state, intruder at x = $intruder_x m, $duration s, $threads threads, basal.rule = $rule, speed.walk_all = $walk"
@@ -51,12 +53,12 @@ off_awake=()
 for ((k = 1; k <= rounds; k++)); do
   on=$(run true) || exit 1
   off=$(run false) || exit 1
-  read -r p_on f_on a_on <<< "$on"
-  read -r p_off f_off a_off <<< "$off"
+  read -r p_on f_on a_on w_on <<< "$on"
+  read -r p_off f_off a_off w_off <<< "$off"
   on_awake+=("$a_on")
   off_awake+=("$a_off")
   echo "round $k: sleeping on $p_on ns per grain-step, awake fraction $f_on, $a_on ns per awake grain-step;" \
-       "off $p_off ns per grain-step"
+       "off $p_off ns per grain-step; a step's grains finished / pairs tested / contacts evaluated: on $w_on, off $w_off"
 done
 mon=$(median "${on_awake[@]}")
 moff=$(median "${off_awake[@]}")
