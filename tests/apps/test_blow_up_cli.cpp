@@ -63,9 +63,31 @@ TEST_F(BlowUp, StepAboveTheWarningFractionIsWarnedAbout) {
   EXPECT_EQ(warned.exit_code, 0) << warned.err;
   EXPECT_NE(warned.err.find("warning"), std::string::npos) << warned.err;
   EXPECT_NE(warned.err.find("Rayleigh"), std::string::npos) << warned.err;
-  const auto quiet = run("simulate " + scene + " --set run.dt=3.2e-5 -o " + path("b.h5"));
+  // Under "coulomb", whose floor has no time step in it (under "creep" 3.2e-5 s is ten creep
+  // times, warned about below).
+  const auto quiet = run("simulate " + scene + " --set run.dt=3.2e-5 --set basal.rule=coulomb -o " + path("b.h5"));
   EXPECT_EQ(quiet.exit_code, 0) << quiet.err;
   EXPECT_EQ(quiet.err.find("warning"), std::string::npos) << quiet.err;
+}
+
+// Under "creep" a step above the creep time is warned about with the crossing "step", and
+// above the 4 creep times the dt ladder vouches for with "path" (docs/cli.md, section 2).
+TEST_F(BlowUp, CreepStepsTheLadderDoesNotVouchForAreWarnedAbout) {
+  const std::string scene = two_grain_scene("[run]\nduration = 0.01\n");
+  const auto warned = [&](const std::string& options, const char* name) {
+    const auto r = run("simulate " + scene + " --set basal.rule=creep " + options + " -o " + path(name));
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return r.err;
+  };
+  EXPECT_NE(warned("--set run.dt=6.4e-6", "a.h5").find("basal.creep_crossing = \"path\""), std::string::npos);
+  EXPECT_EQ(warned("--set run.dt=3.2e-6", "b.h5").find("warning"), std::string::npos);
+  const std::string path_crossing = "--set basal.creep_crossing=path --set run.dt=";
+  EXPECT_EQ(warned(path_crossing + "1.28e-5", "c.h5").find("warning"), std::string::npos);
+  const std::string beyond = warned(path_crossing + "2e-5", "d.h5");
+  EXPECT_NE(beyond.find("6.25 basal.creep_time; the dt ladder vouches for \"creep\" up to 4 creep times"),
+            std::string::npos)
+      << beyond;
+  EXPECT_EQ(warned("--set basal.rule=coulomb --set run.dt=2e-5", "e.h5").find("warning"), std::string::npos);
 }
 
 }  // namespace
