@@ -35,15 +35,21 @@ Scene held_scene(bool sleep) {
   return s;
 }
 
+// The work of the next `steps` steps of w.
+sim::StepWork work_over(sim::World& w, int steps) {
+  const sim::StepWork before = w.work();
+  for (int k = 0; k < steps; ++k) w.step(false);
+  return w.work() - before;
+}
+
 sim::StepWork work_of(int steps, const Scene& s, int threads) {
   sim::World w(s, row_and_loner(), 3.2e-6);
   w.set_threading({threads, 1});  // every loop on every thread from one item on
   w.initialize(true);
   EXPECT_EQ(w.neighbours().pairs().size(), kRow - 1u);
-  const sim::StepWork before = w.work();
-  for (int k = 0; k < steps; ++k) w.step(false);
+  const sim::StepWork work = work_over(w, steps);
   EXPECT_EQ(w.contact_count(), kRow - 1u);  // still touching
-  return w.work() - before;
+  return work;
 }
 
 TEST(StepWork, EveryGrainAwakeFinishesEveryGrainAndEvaluatesEveryTouchingPair) {
@@ -63,9 +69,7 @@ TEST(StepWork, GrainsAsleepCostNothing) {
   w.initialize(true);
   for (int k = 0; k < 400; ++k) w.step(false);
   ASSERT_EQ(w.asleep_count(), kRow + 1u);
-  const sim::StepWork before = w.work();
-  for (int k = 0; k < 100; ++k) w.step(false);
-  const sim::StepWork asleep = w.work() - before;
+  const sim::StepWork asleep = work_over(w, 100);
   EXPECT_EQ(asleep.steps, 100);
   EXPECT_EQ(asleep.grains_finished, 0);
   EXPECT_EQ(asleep.pairs_tested, 0);
@@ -74,12 +78,19 @@ TEST(StepWork, GrainsAsleepCostNothing) {
   // The loner woken and moving: it is finished alone, and its pair-free lists test nothing.
   w.wake(kRow);
   w.grains().vx[kRow] = 0.01;
-  const sim::StepWork before_wake = w.work();
-  for (int k = 0; k < 10; ++k) w.step(false);
-  const sim::StepWork loner = w.work() - before_wake;
+  const sim::StepWork loner = work_over(w, 10);
   EXPECT_EQ(loner.grains_finished, 10);
   EXPECT_EQ(loner.pairs_tested, 0);
   EXPECT_EQ(loner.contacts_evaluated, 0);
+
+  // The first grain of the row woken too: it and the sleeper it touches are finished (the
+  // sleeper's wake-up tested), and their one pair is tested and evaluated.
+  w.wake(0);
+  const sim::StepWork end = work_over(w, 10);
+  EXPECT_EQ(end.grains_finished, 10 * 3);
+  EXPECT_EQ(end.pairs_tested, 10);
+  EXPECT_EQ(end.contacts_evaluated, 10);
+  EXPECT_EQ(w.asleep_count(), kRow - 1u);  // the held row's load does not wake grain 1
 }
 
 }  // namespace
