@@ -1,15 +1,17 @@
-// chainscope bench [--quick | --scene SCENE.toml] [--rule R]... [--seeds N [--first-seed K] [--compare skips|dt]]
-//                  [--set KEY=VALUE ...] [-o bench/results/<machine>.csv] [--work-dir DIR] [--keep]
+// chainscope bench [--quick | --scene SCENE.toml] [--rule R]... [--seeds N [--first-seed K] [--compare skips|dt]
+//                  [--baselines TABLE.csv...]] [--set KEY=VALUE ...] [-o bench/results/<machine>.csv] [--work-dir DIR] [--keep]
 // chainscope bench --combine TABLE.csv... [-o SUMMARY.csv]
 // chainscope bench (the same options as the stopped bench) --work-dir DIR --finished
 #include <fmt/core.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <memory>
 #include <sstream>
+#include <utility>
 
 #include "apps/bench_suite.hpp"
 #include "apps/commands.hpp"
@@ -31,6 +33,7 @@ struct BenchOptions {
   std::string compare = "skips";      // the ensemble's comparison
   std::vector<std::string> rungs;     // --compare dt: the larger time steps to run (default: all)
   std::vector<std::string> combine;   // run tables of earlier ensembles to summarise together
+  std::vector<std::string> baselines; // run tables whose baseline runs are taken instead of run again
   std::string output;  // default bench/results/<machine>.csv
   std::string machine;
   std::string work_dir;
@@ -206,21 +209,52 @@ void write_results(const BenchOptions& o, const std::string& machine, const std:
 // --finished: the table and summary of the runs an earlier attempt of the plan finished in
 // `work`, each with its baseline; nothing is run and the folder is left as it is.
 void summarise_finished(const BenchOptions& o, const std::string& machine, const std::filesystem::path& out,
-                        const BenchPlan& plan, const std::filesystem::path& work) {
+                        const BenchPlan& plan, const std::filesystem::path& work, const std::vector<BenchResult>& earlier) {
   // What it writes must be new: a summary of part of a bench never replaces a table.
   std::filesystem::path summary = out;
   summary.replace_filename(out.stem().string() + (o.seeds > 0 ? "-summary.csv" : ".png"));
   for (const auto& f : {out, summary})
     if (std::filesystem::exists(f)) throw sim::InputError(fmt::format("--finished: -o {}: {} exists; give a new file name", out.string(), f.string()));
-  const std::vector<BenchResult> results = finished_runs(plan, work);
+  const std::vector<BenchResult> results = finished_runs(plan, work, earlier);
   if (results.empty())
     throw sim::InputError(fmt::format("--work-dir {}: no run there has finished together with its baseline yet",
                                       work.string()));
   fmt::print("chainscope bench: {} of {} runs finished in {} (with their baselines); nothing is run\n", results.size(),
-             plan.variants.size(), work.string());
+             plan.variants.size() + earlier.size(), work.string());
   print_header();
   for (const BenchResult& r : results) print_row(r, baseline_of(r, results));
   write_results(o, machine, out, results);
+}
+
+// --baselines: the plan's baseline runs that the given tables hold, taken out of the plan.
+std::vector<BenchResult> take_baselines(const BenchOptions& o, BenchPlan& plan, double dt) {
+  if (o.baselines.empty()) return {};
+  std::vector<BenchResult> tables;
+  for (const auto& f : o.baselines) {
+    auto part = read_bench_table(f);
+    tables.insert(tables.end(), part.begin(), part.end());
+  }
+  const std::size_t planned = plan.variants.size();
+  std::vector<BenchResult> taken = take_earlier_baselines(plan, tables, dt);  // the rungs are always left to run
+  fmt::print("chainscope bench: {} of {} runs taken from the --baselines tables, not run again\n", taken.size(), planned);
+  return taken;
+}
+
+// The runs of this bench and the baselines taken from earlier tables, seed by seed (each
+// seed's baseline first). A taken baseline must be of the packing its seed's runs had here.
+std::vector<BenchResult> with_earlier_baselines(const std::vector<BenchResult>& ran, const std::vector<BenchResult>& earlier) {
+  std::vector<BenchResult> all = earlier;
+  all.insert(all.end(), ran.begin(), ran.end());
+  std::stable_sort(all.begin(), all.end(), [](const BenchResult& a, const BenchResult& b) {
+    return std::make_pair(a.variant.seed, !a.variant.is_baseline()) < std::make_pair(b.variant.seed, !b.variant.is_baseline());
+  });
+  for (const BenchResult& e : earlier)
+    for (const BenchResult& r : ran)
+      if (r.variant.has_baseline(e.variant) && r.grains != e.grains)
+        throw sim::RuntimeFailure(fmt::format("--baselines: `{}` from the tables has {} grains, its seed's runs here {}: "
+                                              "the tables are of another scene",
+                                              e.variant.name(), e.grains, r.grains));
+  return all;
 }
 
 void run(const BenchOptions& o) {
@@ -266,6 +300,7 @@ void run(const BenchOptions& o) {
     v.overrides.insert(v.overrides.end(), o.sets.begin(), o.sets.end());
     sim::load_scene_string(plan.scene_toml, plan.scene_origin, plan.scene_dir, v.overrides);
   }
+  const std::vector<BenchResult> earlier = take_baselines(o, plan, dt);
   const std::filesystem::path out =
       o.output.empty() ? std::filesystem::path("bench") / "results" /
                              (machine + (o.quick ? "-quick" : "") + (o.seeds > 0 ? "-ensemble" : "") + ".csv")
@@ -297,7 +332,7 @@ void run(const BenchOptions& o) {
       throw sim::InputError(fmt::format("--finished: --work-dir {} holds no earlier attempt of this bench (no "
                                         "bench_plan.txt)",
                                         work.string()));
-    if (queue->is_root()) summarise_finished(o, machine, out, plan, work);
+    if (queue->is_root()) summarise_finished(o, machine, out, plan, work, earlier);
     return;
   }
   if (!again && std::filesystem::exists(work) && !std::filesystem::is_empty(work))
@@ -315,14 +350,16 @@ void run(const BenchOptions& o) {
                plan.scene_origin, queue->size(), queue->size() == 1 ? "" : "es", work.string(),
                again ? ", an earlier attempt's: its finished runs are kept, killed ones resumed" : "");
   std::fflush(stdout);
-  std::vector<BenchResult> done;
-  const auto results = run_bench(plan, work, *queue, [&](const BenchResult& r) {
-    if (done.empty()) print_header();
+  std::vector<BenchResult> done = earlier;
+  bool first = true;
+  const auto ran = run_bench(plan, work, *queue, [&](const BenchResult& r) {
+    if (first) print_header();
+    first = false;
     done.push_back(r);
     print_row(r, baseline_of(r, done));
   });
   if (!queue->is_root()) return;
-  write_results(o, machine, out, results);
+  write_results(o, machine, out, with_earlier_baselines(ran, earlier));
   if (!o.keep) std::filesystem::remove_all(work);
 }
 
@@ -371,6 +408,12 @@ void add_bench_command(CLI::App& app) {
                   "Summarise the run tables of earlier --seeds runs (disjoint seed ranges) together into -o SUMMARY.csv; "
                   "runs nothing")
       ->excludes(seeds)
+      ->type_name("TABLE.csv");
+  cmd->add_option("--baselines", opts->baselines,
+                  "Take the baseline runs that these run tables of earlier --seeds runs hold (the same rule, seed, "
+                  "--set and dt) instead of running them again: a rung added to an earlier ensemble costs its own "
+                  "runs only. The tables must be of the same scene and build (a run is deterministic)")
+      ->needs(seeds)
       ->type_name("TABLE.csv");
   cmd->add_flag("--finished", opts->finished,
                 "Write the table (and summary) of the runs that an earlier, stopped attempt of the same bench finished "

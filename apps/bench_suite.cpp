@@ -8,6 +8,7 @@
 #include <map>
 #include <numeric>
 #include <optional>
+#include <sstream>
 #include <tuple>
 
 #include "sim/io/csv_table.hpp"
@@ -228,6 +229,8 @@ std::vector<BenchResult> read_bench_table(const std::filesystem::path& path) {
     r.variant.baseline_kind = text("baseline");
     r.variant.rule = text("rule");
     r.variant.threads = static_cast<int>(num("threads"));
+    std::istringstream sets(text("overrides"));  // written space-separated (a KEY=VALUE holds no space)
+    for (std::string set; sets >> set;) r.variant.overrides.push_back(set);
     const double seed = num("seed");
     if (!(seed >= 0) || seed != std::floor(seed))
       throw sim::InputError(fmt::format("{}: row {}: seed `{}` is not a seed number", path.string(), line, text("seed")));
@@ -247,6 +250,41 @@ std::vector<BenchResult> read_bench_table(const std::filesystem::path& path) {
     out.push_back(std::move(r));
   }
   return out;
+}
+
+std::vector<BenchResult> take_earlier_baselines(BenchPlan& plan, const std::vector<BenchResult>& earlier, double dt) {
+  const auto same_run = [dt](const BenchVariant& v, const BenchResult& e) {
+    return v.is_baseline() && e.variant.is_baseline() && e.variant.rule == v.rule && e.variant.kind == v.kind &&
+           e.variant.seed == v.seed && e.variant.threads == v.threads && e.variant.overrides == v.overrides &&
+           std::fabs(e.dt - dt) <= 1e-12 * dt;
+  };
+  // What the physics gave (the wall time of a run differs between runs of it).
+  const auto same_numbers = [](const BenchResult& a, const BenchResult& b) {
+    return a.grains == b.grains && a.steps == b.steps && a.drag.value == b.drag.value && a.z.value == b.z.value &&
+           a.rho.value == b.rho.value && a.length.value == b.length.value && a.breaks.value == b.breaks.value;
+  };
+  std::vector<BenchResult> taken;
+  std::vector<BenchVariant> to_run;
+  for (const BenchVariant& v : plan.variants) {
+    const BenchResult* found = nullptr;
+    for (const BenchResult& e : earlier) {
+      if (!same_run(v, e)) continue;
+      if (found && !same_numbers(*found, e))
+        throw sim::InputError(fmt::format("--baselines: `{}` appears twice in the tables, with different numbers "
+                                          "(<F_D> {} and {} N): tables of different scenes or builds",
+                                          v.name(), found->drag.value, e.drag.value));
+      if (!found) found = &e;
+    }
+    if (!found) {
+      to_run.push_back(v);
+      continue;
+    }
+    BenchResult r = *found;
+    r.variant = v;  // the plan's own description (perturbation, overrides as planned)
+    taken.push_back(std::move(r));
+  }
+  plan.variants = std::move(to_run);
+  return taken;
 }
 
 namespace {
@@ -433,8 +471,9 @@ std::vector<BenchResult> run_bench(const BenchPlan& plan, const std::filesystem:
   return results;
 }
 
-std::vector<BenchResult> finished_runs(const BenchPlan& plan, const std::filesystem::path& work_dir) {
-  std::vector<BenchResult> finished;
+std::vector<BenchResult> finished_runs(const BenchPlan& plan, const std::filesystem::path& work_dir,
+                                       const std::vector<BenchResult>& earlier) {
+  std::vector<BenchResult> finished = earlier;
   for (std::size_t i = 0; i < plan.variants.size(); ++i) {
     const std::filesystem::path file = work_dir / fmt::format("run{:02}", i) / kMeasured;
     if (std::filesystem::exists(file)) finished.push_back(from_measured_text(plan.variants[i], sim::read_whole_file(file)));

@@ -104,6 +104,15 @@ std::vector<EnsembleRow> summarise_ensemble(const std::vector<BenchResult>& resu
 // disjoint seed ranges run at once. Throws InputError naming the file and the row.
 std::vector<BenchResult> read_bench_table(const std::filesystem::path& path);
 
+// Takes out of `plan` every baseline run that `earlier` (results read from earlier run
+// tables) already holds, and returns those results in plan order: a rung added to an
+// earlier ensemble then costs its own runs only. A run is deterministic, so the same scene,
+// build, rule, seed, threads and overrides give the same numbers; a table does not record
+// the scene or the build, so the caller vouches for those. Matching: rule, kind, seed,
+// threads, overrides (in order) and dt (`dt`, the scene's, to 1e-12 relative). Throws
+// InputError when two rows of `earlier` match one baseline with different numbers.
+std::vector<BenchResult> take_earlier_baselines(BenchPlan& plan, const std::vector<BenchResult>& earlier, double dt);
+
 // The plan as text (its scene, then one line per variant): an earlier attempt of the same
 // bench wrote the same text in its work folder.
 std::string plan_fingerprint(const BenchPlan& plan);
@@ -120,7 +129,9 @@ std::vector<BenchResult> run_bench(const BenchPlan& plan, const std::filesystem:
 
 // What a stopped attempt of the plan in `work_dir` has measured: the results of the runs that
 // finished there (their run<i>/measured.txt), in plan order, without those whose baseline
-// has not finished. Runs nothing.
-std::vector<BenchResult> finished_runs(const BenchPlan& plan, const std::filesystem::path& work_dir);
+// has not finished; a baseline in `earlier` (take_earlier_baselines) counts as finished.
+// Runs nothing.
+std::vector<BenchResult> finished_runs(const BenchPlan& plan, const std::filesystem::path& work_dir,
+                                       const std::vector<BenchResult>& earlier = {});
 
 }  // namespace chainscope::apps
