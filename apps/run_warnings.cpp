@@ -20,26 +20,23 @@ void warn_long_time_step(double dt, double rayleigh_time) {
 }
 
 // Under "creep" the time step enters through the floor's crossings of v' (docs/physics.md,
-// section 6.3). The dt ladder's ensembles (docs/validation.md, section 3) keep the crossing
-// "path" inside their bars up to this many creep times, and "step" at none above one.
-constexpr double kCreepVouchedSteps = 4.0;
-
+// section 6.3): a step above the one the dt ladder vouches for is warned about.
 void warn_creep_time_step(const sim::Scene& scene, double dt) {
-  const auto& b = scene.basal;
-  if (b.rule != sim::BasalRule::kCreep || !(b.scale > 0.0) || !(b.creep_time > 0.0)) return;
-  const double steps = dt / b.creep_time;
   constexpr double kRoundOff = 1e-9;  // dt = k creep_time, written in decimal, is k creep times
-  if (b.creep_crossing == sim::CreepCrossing::kStep && steps > 1.0 + kRoundOff) {
+  if (!(dt > sim::vouched_time_step(scene) * (1.0 + kRoundOff))) return;  // infinity: no limit
+  const auto& b = scene.basal;
+  const double steps = dt / b.creep_time;
+  if (b.creep_crossing == sim::CreepCrossing::kStep) {
     fmt::print(stderr,
                "chainscope: warning: run.dt = {:.3g} s is {:.3g} basal.creep_time with basal.creep_crossing = \"step\", "
                "which puts the time step back into the floor's crossings (ROI rho 0.013-0.022 low from 2 creep times "
                "on, docs/validation.md, section 3): basal.creep_crossing = \"path\" follows them along the step\n",
                dt, steps);
-  } else if (steps > kCreepVouchedSteps * (1.0 + kRoundOff)) {
+  } else {
     fmt::print(stderr,
                "chainscope: warning: run.dt = {:.3g} s is {:.3g} basal.creep_time; the dt ladder vouches for \"creep\" "
                "up to {} creep times ({:.3g} s; at 6.25 its mean drag ran 3.5 % low, docs/validation.md, section 3)\n",
-               dt, steps, kCreepVouchedSteps, kCreepVouchedSteps * b.creep_time);
+               dt, steps, sim::kCreepVouchedSteps, sim::kCreepVouchedSteps * b.creep_time);
   }
 }
 

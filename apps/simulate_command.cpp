@@ -24,6 +24,7 @@
 #include "sim/io/run_writer.hpp"
 #include "sim/scene/scene_loader.hpp"
 #include "sim/simulation.hpp"
+#include "sim/time_step.hpp"
 #include "sim/io/xdmf_writer.hpp"
 
 namespace chainscope::apps {
@@ -94,8 +95,13 @@ void print_plan(const SimulateOptions& o, const sim::Scene& scene, const sim::Pr
   if (prep.packed && scene.run.relax_time > 0)
     fmt::print("relaxation: {:.4f} s simulated in {} steps ({:.1f} s), {}\n", prep.relax_time, prep.relax_steps,
                prep.relax_seconds, prep.at_rest ? "all grains at rest" : "stopped at run.relax_time");
-  fmt::print("time step: {:.4g} s{} (smallest Rayleigh time {:.4g} s); {} steps, {} threads\n", info.dt,
-             scene.run.dt ? "" : " (auto)", simulation.rayleigh_time(), simulation.total_steps(), simulation.threads());
+  const bool limited = !scene.run.dt && scene.run.dt_rule_limit && info.dt == sim::vouched_time_step(scene);
+  const char* chosen = scene.run.dt ? ""
+                       : limited    ? " (auto: the largest the dt ladder vouches for under this basal rule, "
+                                      "docs/physics.md, section 7)"
+                                    : " (auto)";
+  fmt::print("time step: {:.4g} s{} (smallest Rayleigh time {:.4g} s); {} steps, {} threads\n", info.dt, chosen,
+             simulation.rayleigh_time(), simulation.total_steps(), simulation.threads());
   warn_before_run(scene, simulation);
 }
 

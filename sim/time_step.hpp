@@ -1,9 +1,12 @@
 // Time step from the Rayleigh time (docs/physics.md, section 7):
 // t_R = pi r sqrt(rho / G) / (0.163 nu + 0.8766), the time a Rayleigh wave takes to cross a
 // grain; "auto" takes a safety factor of the smallest t_R of the grains (LIGGGHTS and EDEM
-// use the same estimate).
+// use the same estimate), at most the largest step the dt ladder vouches for under the
+// basal rule.
 #pragma once
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 
 #include "sim/scene/material.hpp"
@@ -27,10 +30,29 @@ inline double scene_rayleigh_time(const Scene& scene, double smallest_radius) {
   return rayleigh_time(smallest_radius, scene.material(scene.grains.material));
 }
 
-// run.dt, or run.dt_safety times the smallest Rayleigh time for "auto".
+// Under "creep" the time step enters through the floor's crossings of v' (docs/physics.md,
+// section 6.3). The dt ladder's ensembles (docs/validation.md, section 3) keep the crossing
+// "path" inside their bars up to this many creep times, and "step" at none above one.
+inline constexpr double kCreepVouchedSteps = 4.0;
+
+// The largest time step the dt ladder vouches for under the scene's basal rule
+// (docs/physics.md, section 7): under "creep" with basal friction on, creep_time with the
+// crossing "step" and kCreepVouchedSteps creep times with "path"; no limit (infinity) under
+// "coulomb", inside its bars at every rung up to the stability choice, and under "stop",
+// whose drag depends on the time step by design.
+inline double vouched_time_step(const Scene& scene) {
+  const auto& b = scene.basal;
+  if (b.rule != BasalRule::kCreep || !(b.scale > 0.0) || !(b.creep_time > 0.0))
+    return std::numeric_limits<double>::infinity();
+  return (b.creep_crossing == CreepCrossing::kStep ? 1.0 : kCreepVouchedSteps) * b.creep_time;
+}
+
+// run.dt, or for "auto" run.dt_safety times the smallest Rayleigh time (the stability
+// choice), at most the rule's vouched_time_step unless run.dt_rule_limit is off.
 inline double resolve_time_step(const Scene& scene, double smallest_radius) {
   if (scene.run.dt) return *scene.run.dt;
-  return scene.run.dt_safety * scene_rayleigh_time(scene, smallest_radius);
+  const double stable = scene.run.dt_safety * scene_rayleigh_time(scene, smallest_radius);
+  return scene.run.dt_rule_limit ? std::min(stable, vouched_time_step(scene)) : stable;
 }
 
 }  // namespace chainscope::sim

@@ -108,6 +108,7 @@ struct Scene {
   struct Run {
     std::optional<double> dt;        // nullopt: "auto"
     double dt_safety{};
+    bool dt_rule_limit{};            // "auto" at most the basal rule's vouched step
     std::optional<double> duration;  // nullopt: "travel"
     double relax_time{};
     int threads{};

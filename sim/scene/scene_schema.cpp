@@ -202,11 +202,17 @@ const std::vector<SceneKey>& scene_keys() {
 
       {.kind = NumberOrWord{KEY(run.dt), 3.2e-6, "auto", "a safety factor times the smallest Rayleigh time"},
        .unit = "s",
-       .help = "time step, or \"auto\": `run.dt_safety` times the smallest Rayleigh time of the grains",
+       .help = "time step, or \"auto\": `run.dt_safety` times the smallest Rayleigh time of the grains, "
+               "at most the step the dt ladder vouches for under the basal rule (`run.dt_rule_limit`)",
        .comment = "seconds, or \"auto\""},
       {.kind = Number{KEY(run.dt_safety), 0.1, Bound{0, false, 1, true}},
        .help = "factor of the Rayleigh time for dt = \"auto\"",
        .comment = "\"auto\": this factor times the smallest Rayleigh time"},
+      {.kind = Flag{KEY(run.dt_rule_limit), true},
+       .help = "dt = \"auto\" takes at most the largest step the dt ladder vouches for under basal.rule; false: "
+               "the stability choice alone",
+       .more = "`docs/physics.md`, section 7",
+       .comment = "\"auto\": at most the step the dt ladder vouches for under the basal rule"},
       {.kind = NumberOrWord{KEY(run.duration), std::nullopt, "travel", "until the intruder reaches its end"},
        .unit = "s",
        .help = "simulated time after relaxation, or \"travel\": until the intruder reaches `end`",

@@ -106,6 +106,48 @@ TEST(BenchEnsemble, DtPlanRunsOnlyTheRungsAsked) {
   EXPECT_THROW(apps::bench_ensemble_plan(apps::BenchComparison::kDt, 2, 1, {"creep"}, 4e-6, {"x3"}), sim::InputError);
 }
 
+// --baselines: the plan's baselines that earlier tables hold (same rule, kind, seed, threads,
+// overrides and dt) leave the plan and come back as those tables' results; the rest runs.
+TEST(BenchEnsemble, EarlierBaselinesLeaveThePlanAndTheirNumbersAreKept) {
+  apps::BenchPlan plan = apps::bench_ensemble_plan(apps::BenchComparison::kDt, 3, 5, {"creep"}, 4e-6, {"x2"});
+  ASSERT_EQ(plan.variants.size(), 6u);
+  const std::vector<apps::BenchVariant> planned = plan.variants;
+  const auto earlier_of = [&](std::size_t i, double drag) {
+    const apps::BenchVariant& v = planned[i];
+    apps::BenchResult r = result("creep", v.kind, v.baseline_kind, v.seed, drag);
+    r.variant.overrides = v.overrides;
+    r.dt = 4e-6;
+    return r;
+  };
+  std::vector<apps::BenchResult> earlier{earlier_of(0, 0.21), earlier_of(2, 0.23)};  // seeds 5 and 6
+  earlier.push_back(earlier_of(1, 0.5));  // a rung of seed 5: never taken, rungs are run
+  apps::BenchResult other_set = earlier_of(4, 0.3);  // seed 7 with another --set: not the same run
+  other_set.variant.overrides.push_back("speed.sleep=false");
+  earlier.push_back(other_set);
+  apps::BenchResult other_dt = earlier_of(4, 0.3);  // seed 7 at another dt
+  other_dt.dt = 8e-6;
+  earlier.push_back(other_dt);
+
+  const auto taken = apps::take_earlier_baselines(plan, earlier, 4e-6);
+  ASSERT_EQ(taken.size(), 2u);
+  EXPECT_EQ(taken[0].variant.seed, 5u);
+  EXPECT_EQ(taken[0].drag.value, 0.21);
+  EXPECT_EQ(taken[1].variant.seed, 6u);
+  EXPECT_EQ(taken[1].drag.value, 0.23);
+  ASSERT_EQ(plan.variants.size(), 4u);  // three rungs and seed 7's baseline
+  EXPECT_EQ(plan.variants[0].name(), "creep: all skips, dt x2, seed 5");
+  EXPECT_EQ(plan.variants[1].name(), "creep: all skips, dt x2, seed 6");
+  EXPECT_EQ(plan.variants[2].name(), "creep: all skips, seed 7");
+  EXPECT_EQ(plan.variants[3].name(), "creep: all skips, dt x2, seed 7");
+
+  // One baseline twice with different numbers: tables of different scenes or builds.
+  apps::BenchPlan again = apps::bench_ensemble_plan(apps::BenchComparison::kDt, 2, 5, {"creep"}, 4e-6, {"x2"});
+  std::vector<apps::BenchResult> clash{earlier_of(0, 0.21), earlier_of(0, 0.22)};
+  EXPECT_THROW(apps::take_earlier_baselines(again, clash, 4e-6), sim::InputError);
+  std::vector<apps::BenchResult> same{earlier_of(0, 0.21), earlier_of(0, 0.21)};
+  EXPECT_EQ(apps::take_earlier_baselines(again, same, 4e-6).size(), 1u);
+}
+
 TEST(BenchEnsemble, SinglePlanReadsEveryRunAgainstItsRulesReference) {
   const apps::BenchPlan plan = apps::bench_plan(true, {"coulomb", "creep"}, 3.2e-6);
   // quick: reference, all skips, 2 threads (first rule only), x2, x4, auto.
@@ -172,6 +214,7 @@ TEST(BenchEnsemble, RunTableIsReadBackWithQuotedNames) {
   EXPECT_EQ(rs[0].variant.baseline_kind, "all skips");
   EXPECT_EQ(rs[0].variant.rule, "creep");
   EXPECT_EQ(rs[0].variant.seed, 4u);
+  EXPECT_EQ(rs[0].variant.overrides, (std::vector<std::string>{"run.dt=6.4e-06", "basal.rule=creep"}));
   EXPECT_EQ(rs[0].drag.value, 0.21);
   EXPECT_EQ(rs[0].z.value, 3.01);
   EXPECT_EQ(rs[0].breaks.value, 9.0);

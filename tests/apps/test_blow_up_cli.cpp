@@ -71,7 +71,8 @@ TEST_F(BlowUp, StepAboveTheWarningFractionIsWarnedAbout) {
 }
 
 // Under "creep" a step above the creep time is warned about with the crossing "step", and
-// above the 4 creep times the dt ladder vouches for with "path" (docs/cli.md, section 2).
+// above the 4 creep times the dt ladder vouches for with "path" (docs/cli.md, section 2);
+// "auto" stays within them.
 TEST_F(BlowUp, CreepStepsTheLadderDoesNotVouchForAreWarnedAbout) {
   const std::string scene = two_grain_scene("[run]\nduration = 0.01\n");
   const auto warned = [&](const std::string& options, const char* name) {
@@ -88,6 +89,12 @@ TEST_F(BlowUp, CreepStepsTheLadderDoesNotVouchForAreWarnedAbout) {
             std::string::npos)
       << beyond;
   EXPECT_EQ(warned("--set basal.rule=coulomb --set run.dt=2e-5", "e.h5").find("warning"), std::string::npos);
+  // "auto" takes the step vouched for, and says so (docs/physics.md, section 7).
+  const auto chosen = run("simulate " + scene + " --set basal.rule=creep " + path_crossing + "auto -o " + path("f.h5"));
+  EXPECT_EQ(chosen.exit_code, 0) << chosen.err;
+  EXPECT_EQ(chosen.err.find("warning"), std::string::npos) << chosen.err;
+  EXPECT_NE(chosen.out.find("time step: 1.28e-05 s (auto: the largest the dt ladder vouches for"), std::string::npos)
+      << chosen.out;
 }
 
 }  // namespace
