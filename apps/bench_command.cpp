@@ -74,6 +74,11 @@ const BenchResult& baseline_of(const BenchResult& r, const std::vector<BenchResu
 }
 
 void print_row(const BenchResult& r, const BenchResult& ref) {
+  if (r.failed()) {
+    fmt::print("{:<34} failed: {}\n", r.variant.name(), r.failure);
+    std::fflush(stdout);
+    return;
+  }
   const Error ef = error_of(r.drag, ref.drag), ez = error_of(r.z, ref.z), er = error_of(r.rho, ref.rho),
               el = error_of(r.length, ref.length);
   fmt::print("{:<34} {:>3} {:>9.3g} {:>8.1f} {:>7.2f} {:>6.3f} {:>6} {:>9.4g} {:>+7.2f} {:>6.2f} {:>6.3f} {:>6.2f} {:>7.4f} "
@@ -90,7 +95,8 @@ void write_csv(const std::filesystem::path& path, const std::string& machine, co
                      "wall_seconds", "ns_per_grain_step", "awake_fraction", "rebuilds", "drag_mean", "drag_stderr",
                      "drag_error", "drag_error_rel", "drag_error_sigmas", "z_mean", "z_stderr", "z_error", "z_error_sigmas",
                      "rho_mean", "rho_stderr", "rho_error", "rho_error_sigmas", "length_over_dg", "length_stderr",
-                     "length_error", "length_error_sigmas", "breaks", "breaks_error", "breaks_error_sigmas", "seed"});
+                     "length_error", "length_error_sigmas", "breaks", "breaks_error", "breaks_error_sigmas", "seed",
+                     "failure"});
   for (const BenchResult& r : rs) {
     const BenchResult& ref = baseline_of(r, rs);
     std::string sets;
@@ -101,7 +107,7 @@ void write_csv(const std::filesystem::path& path, const std::string& machine, co
           r.grains, r.steps, r.wall_seconds, r.ns_per_grain_step, r.awake_fraction, r.rebuilds, r.drag.value,
           r.drag.stderr_, ef.abs, ef.abs / ref.drag.value, ef.sigmas, r.z.value, r.z.stderr_, ez.abs, ez.sigmas,
           r.rho.value, r.rho.stderr_, er.abs, er.sigmas, r.length.value, r.length.stderr_, el.abs, el.sigmas,
-          r.breaks.value, eb.abs, eb.sigmas, r.variant.seed);
+          r.breaks.value, eb.abs, eb.sigmas, r.variant.seed, r.failure);
   }
 }
 
@@ -117,6 +123,7 @@ void draw(const std::filesystem::path& path, const std::vector<BenchResult>& rs)
     ax.ymin = 0.0;
     std::size_t colour = 0;
     for (const auto& r : rs) {
+      if (r.failed()) continue;  // no wall time to place it at
       const Error e = error_of(measured(r), measured(baseline_of(r, rs)));
       auto& l = ax.add_line(fmt::format("{} ({} thr)", r.variant.name(), r.variant.threads), {r.wall_seconds},
                             {std::isfinite(e.sigmas) ? e.sigmas : 0.0});
@@ -137,22 +144,24 @@ void draw(const std::filesystem::path& path, const std::vector<BenchResult>& rs)
 // summarise_ensemble.
 void write_summary(const std::filesystem::path& path, const std::string& machine, const std::vector<EnsembleRow>& rows) {
   sim::CsvWriter w(path, {"machine", "rule", "variant", "baseline", "observable", "pairs", "baseline_mean", "baseline_stderr",
-                     "variant_mean", "variant_stderr", "difference", "difference_stderr", "bar", "within_bar", "resolved"});
+                     "variant_mean", "variant_stderr", "difference", "difference_stderr", "bar", "within_bar", "resolved",
+                     "failed"});
   fmt::print("\nensemble, paired by seed (variant - baseline, same packing):\n");
-  fmt::print("{:<8} {:<20} {:<11} {:<15} {:>5} {:>11} {:>9} {:>11} {:>9} {:>11} {:>9} {:>9} {:>6} {:>8}\n", "rule", "variant",
-             "baseline", "observable", "pairs", "baseline", "se", "variant", "se", "difference", "se", "bar", "within",
-             "resolved");
+  fmt::print("{:<8} {:<20} {:<11} {:<15} {:>5} {:>11} {:>9} {:>11} {:>9} {:>11} {:>9} {:>9} {:>6} {:>8} {:>6}\n", "rule",
+             "variant", "baseline", "observable", "pairs", "baseline", "se", "variant", "se", "difference", "se", "bar",
+             "within", "resolved", "failed");
   for (const EnsembleRow& r : rows) {
     const PairedComparison& c = r.comparison;
     const bool judged = std::isfinite(r.bar);
     const auto verdict = [&](bool b) { return judged ? (b ? "yes" : "no") : ""; };
-    fmt::print("{:<8} {:<20} {:<11} {:<15} {:>5} {:>11.5g} {:>9.3g} {:>11.5g} {:>9.3g} {:>+11.4g} {:>9.3g} {:>9.3g} {:>6} {:>8}\n",
-               r.rule, r.kind, r.baseline_kind, r.observable, c.pairs, c.reference.value, c.reference.stderr_,
-               c.variant.value, c.variant.stderr_, c.difference.value, c.difference.stderr_, r.bar,
-               judged ? verdict(r.within) : "-", judged ? verdict(r.resolved) : "-");
+    fmt::print(
+        "{:<8} {:<20} {:<11} {:<15} {:>5} {:>11.5g} {:>9.3g} {:>11.5g} {:>9.3g} {:>+11.4g} {:>9.3g} {:>9.3g} {:>6} {:>8} {:>6}\n",
+        r.rule, r.kind, r.baseline_kind, r.observable, c.pairs, c.reference.value, c.reference.stderr_, c.variant.value,
+        c.variant.stderr_, c.difference.value, c.difference.stderr_, r.bar, judged ? verdict(r.within) : "-",
+        judged ? verdict(r.resolved) : "-", r.failed);
     w.row(machine, r.rule, r.kind, r.baseline_kind, r.observable, c.pairs, c.reference.value, c.reference.stderr_,
           c.variant.value, c.variant.stderr_, c.difference.value, c.difference.stderr_, r.bar, verdict(r.within),
-          verdict(r.resolved));
+          verdict(r.resolved), r.failed);
   }
 }
 
@@ -250,7 +259,7 @@ std::vector<BenchResult> with_earlier_baselines(const std::vector<BenchResult>& 
   });
   for (const BenchResult& e : earlier)
     for (const BenchResult& r : ran)
-      if (r.variant.has_baseline(e.variant) && r.grains != e.grains)
+      if (r.variant.has_baseline(e.variant) && !r.failed() && r.grains != e.grains)
         throw sim::RuntimeFailure(fmt::format("--baselines: `{}` from the tables has {} grains, its seed's runs here {}: "
                                               "the tables are of another scene",
                                               e.variant.name(), e.grains, r.grains));
@@ -360,6 +369,11 @@ void run(const BenchOptions& o) {
   });
   if (!queue->is_root()) return;
   write_results(o, machine, out, with_earlier_baselines(ran, earlier));
+  const auto failed = std::count_if(ran.begin(), ran.end(), [](const BenchResult& r) { return r.failed(); });
+  if (failed > 0)  // the tables are written; the work folder stays, with each failed run's files
+    throw sim::RuntimeFailure(fmt::format("bench: {} of {} runs failed (the table's failure column; failed.txt in "
+                                          "their folders of {}); a run of the bench again tries them again",
+                                          failed, ran.size(), work.string()));
   if (!o.keep) std::filesystem::remove_all(work);
 }
 

@@ -179,12 +179,17 @@ std::vector<EnsembleRow> summarise_ensemble(const std::vector<BenchResult>& resu
   std::vector<EnsembleRow> out;
   for (const auto& [rule, kind] : kinds) {
     std::vector<const BenchResult*> variant, baseline;
+    std::string baseline_kind;
+    std::size_t failed = 0;
     for (const BenchResult& r : results) {
       if (r.variant.rule != rule || r.variant.kind != kind) continue;
       const auto base = by_key.find(std::make_tuple(rule, r.variant.baseline_kind, r.variant.seed));
       if (base == by_key.end())
         throw sim::InputError(fmt::format("ensemble: `{}` has no `{}` run of its seed to be compared with", r.variant.name(),
                                           r.variant.baseline_kind));
+      baseline_kind = r.variant.baseline_kind;
+      failed += r.failed() ? 1 : 0;
+      if (r.failed() || base->second->failed()) continue;
       variant.push_back(&r);
       baseline.push_back(base->second);
     }
@@ -194,13 +199,15 @@ std::vector<EnsembleRow> summarise_ensemble(const std::vector<BenchResult>& resu
         b.push_back((baseline[k]->*o.field).value);
         x.push_back((variant[k]->*o.field).value);
       }
-      EnsembleRow row{rule, kind, variant.front()->variant.baseline_kind, o.name, compare_paired(b, x), std::nan(""), false,
-                      false};
+      const Measured none{std::nan(""), std::nan("")};
+      EnsembleRow row{rule,         kind,  baseline_kind, o.name, {0, none, none, none}, std::nan(""), false, false,
+                      failed};
+      if (!variant.empty()) row.comparison = compare_paired(b, x);
       const std::string name = o.name;
       if (name == "drag") row.bar = 0.02 * std::fabs(row.comparison.reference.value);
       if (name == "z" || name == "rho") row.bar = 0.01;
       if (std::isfinite(row.bar)) {
-        row.within = std::fabs(row.comparison.difference.value) < row.bar;
+        row.within = failed == 0 && std::fabs(row.comparison.difference.value) < row.bar;
         row.resolved = row.comparison.difference.stderr_ < 0.5 * row.bar;
       }
       out.push_back(std::move(row));
@@ -247,6 +254,7 @@ std::vector<BenchResult> read_bench_table(const std::filesystem::path& path) {
     r.rho = {num("rho_mean"), num("rho_stderr")};
     r.length = {num("length_over_dg"), num("length_stderr")};
     r.breaks = {num("breaks"), std::sqrt(num("breaks"))};
+    r.failure = text("failure");  // absent from tables written before the column was
     out.push_back(std::move(r));
   }
   return out;
@@ -316,6 +324,9 @@ BenchResult from_measured_text(const BenchVariant& v, const std::string& text);
 
 // What a finished run leaves in its folder: measured_text() of its result.
 constexpr const char* kMeasured = "measured.txt";
+// What a failed run leaves there: its message. A failed run sends kFailedPrefix + message.
+constexpr const char* kFailed = "failed.txt";
+constexpr const char* kFailedPrefix = "failed: ";
 
 // The run's part of a result: what its summary says (the observables come from its reports).
 BenchResult of_run(const BenchVariant& v, double dt, const sim::RunSummary& sum) {
@@ -385,6 +396,7 @@ BenchResult run_variant(const BenchPlan& plan, const std::filesystem::path& work
   r.breaks = m.breaks;
   if (!sim::write_whole_file(dir / kMeasured, measured_text(r)))
     throw sim::RuntimeFailure(fmt::format("bench: cannot write {}", (dir / kMeasured).string()));
+  std::filesystem::remove(dir / kFailed);  // an earlier attempt's
   return r;
 }
 
@@ -398,6 +410,14 @@ std::string measured_text(const BenchResult& r) {
 }
 
 BenchResult from_measured_text(const BenchVariant& v, const std::string& text) {
+  if (text.starts_with(kFailedPrefix)) {
+    BenchResult r;
+    r.variant = v;
+    r.dt = r.wall_seconds = r.ns_per_grain_step = r.awake_fraction = std::nan("");
+    for (Measured* m : {&r.drag, &r.z, &r.rho, &r.length, &r.breaks}) *m = {std::nan(""), std::nan("")};
+    r.failure = text.substr(std::string_view(kFailedPrefix).size());
+    return r;
+  }
   std::vector<double> x;
   const char* p = text.c_str();
   for (char* end = nullptr;; p = end) {
@@ -457,10 +477,21 @@ std::vector<BenchResult> run_bench(const BenchPlan& plan, const std::filesystem:
         sim::load_scene_string(plan.scene_toml, plan.scene_origin, plan.scene_dir, plan.variants[i].overrides));
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cost[a] > cost[b]; });
   const std::vector<std::string> sent = queue.run(order, [&](std::size_t i) {
-    const BenchResult r = run_variant(plan, work_dir, i);
-    fmt::print("bench: rank {}: {} done in {:.1f} s\n", queue.rank(), r.variant.name(), r.wall_seconds);
-    std::fflush(stdout);
-    return measured_text(r);
+    try {
+      const BenchResult r = run_variant(plan, work_dir, i);
+      fmt::print("bench: rank {}: {} done in {:.1f} s\n", queue.rank(), r.variant.name(), r.wall_seconds);
+      std::fflush(stdout);
+      return measured_text(r);
+    } catch (const sim::RuntimeFailure& e) {
+      // A run that blows up is a result of the bench (a time step too long, an overload):
+      // kept with its message, and the other runs go on. A rerun of the bench tries it again.
+      const std::filesystem::path dir = work_dir / fmt::format("run{:02}", i);
+      std::filesystem::create_directories(dir);
+      sim::write_whole_file(dir / kFailed, std::string(e.what()) + "\n");
+      fmt::print(stderr, "bench: rank {}: {} failed: {}\n", queue.rank(), plan.variants[i].name(), e.what());
+      std::fflush(stderr);
+      return kFailedPrefix + std::string(e.what());
+    }
   });
   std::vector<BenchResult> results;
   if (!queue.is_root()) return results;

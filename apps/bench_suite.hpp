@@ -49,6 +49,10 @@ struct BenchResult {
   std::int64_t rebuilds = 0;
   Measured drag, z, rho, length;   // N, -, -, L / d_g
   Measured breaks;                 // broken chains
+  // Why the run stopped before its end (a blow-up: docs/cli.md, section 2), empty when it
+  // finished; a failed run has no numbers (NaN).
+  std::string failure;
+  bool failed() const { return !failure.empty(); }
 };
 
 struct BenchPlan {
@@ -88,13 +92,15 @@ PairedComparison compare_paired(const std::vector<double>& reference, const std:
 
 // One row of an ensemble summary: a variant kind of one rule against its baseline kind,
 // paired by seed, for one observable. The bar: 2 % of the baseline's mean for <F_D>, 0.01
-// for <Z> and <rho>, none for the rest. `within`: |difference| < bar; `resolved`: the
-// difference's standard error is below half the bar.
+// for <Z> and <rho>, none for the rest. `within`: |difference| < bar and no run of the kind
+// failed; `resolved`: the difference's standard error is below half the bar. A seed whose
+// run or baseline failed is left out of the pairs; `failed` counts the kind's own failed runs.
 struct EnsembleRow {
   std::string rule, kind, baseline_kind, observable;
   PairedComparison comparison;
   double bar = 0.0;  // NaN when none
   bool within = false, resolved = false;
+  std::size_t failed = 0;
 };
 // Pairs every non-baseline result with its baseline of the same seed and rule. Throws
 // InputError when a seed lacks its baseline or appears twice for one kind.

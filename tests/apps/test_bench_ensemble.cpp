@@ -196,6 +196,32 @@ TEST(BenchEnsemble, SummaryPairsEachRunWithItsRulesAndSeedsBaseline) {
   EXPECT_THROW(apps::summarise_ensemble(twice), sim::InputError);
 }
 
+// A failed run leaves its seed out of the pairs: a failed baseline silently for each of its
+// kinds (nothing to compare with), a failed variant counted, and its kind not within its bars.
+TEST(BenchEnsemble, FailedRunsLeaveTheirSeedsOutOfThePairs) {
+  std::vector<apps::BenchResult> rs;
+  const double base[] = {0.20, 0.25, 0.18, 0.22};
+  for (std::uint64_t s = 1; s <= 4; ++s) {
+    rs.push_back(result("creep", "all skips", "all skips", s, base[s - 1]));
+    rs.push_back(result("creep", "all skips, dt x2", "all skips", s, base[s - 1] + 0.001));
+    rs.push_back(result("creep", "all skips, dt x4", "all skips", s, base[s - 1] + 0.001));
+  }
+  rs[3 * 1].failure = "blow-up at step 5";      // seed 2's baseline
+  rs[3 * 2 + 2].failure = "blow-up at step 9";  // seed 3's x4
+  const auto rows = apps::summarise_ensemble(rs);
+  const auto& x2 = row_of(rows, "creep", "all skips, dt x2", "drag");
+  EXPECT_EQ(x2.comparison.pairs, 3u);  // seeds 1, 3, 4
+  EXPECT_EQ(x2.failed, 0u);
+  EXPECT_NEAR(x2.comparison.reference.value, (0.20 + 0.18 + 0.22) / 3, 1e-12);
+  EXPECT_NEAR(x2.comparison.difference.value, 0.001, 1e-12);
+  EXPECT_TRUE(x2.within);
+  const auto& x4 = row_of(rows, "creep", "all skips, dt x4", "drag");
+  EXPECT_EQ(x4.comparison.pairs, 2u);  // seeds 1 and 4
+  EXPECT_EQ(x4.failed, 1u);
+  EXPECT_NEAR(x4.comparison.difference.value, 0.001, 1e-12);
+  EXPECT_FALSE(x4.within);  // the difference is inside the bar, but a run of the kind failed
+}
+
 TEST(BenchEnsemble, RunTableIsReadBackWithQuotedNames) {
   const auto dir = std::filesystem::temp_directory_path() / ("chainscope_bench_table_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
