@@ -262,7 +262,7 @@ std::vector<BenchResult> read_bench_table(const std::filesystem::path& path) {
 
 std::vector<BenchResult> take_earlier_baselines(BenchPlan& plan, const std::vector<BenchResult>& earlier, double dt) {
   const auto same_run = [dt](const BenchVariant& v, const BenchResult& e) {
-    return v.is_baseline() && e.variant.is_baseline() && e.variant.rule == v.rule && e.variant.kind == v.kind &&
+    return v.is_baseline() && e.variant.is_baseline() && !e.failed() && e.variant.rule == v.rule && e.variant.kind == v.kind &&
            e.variant.seed == v.seed && e.variant.threads == v.threads && e.variant.overrides == v.overrides &&
            std::fabs(e.dt - dt) <= 1e-12 * dt;
   };

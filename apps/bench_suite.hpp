@@ -112,10 +112,11 @@ std::vector<BenchResult> read_bench_table(const std::filesystem::path& path);
 
 // Takes out of `plan` every baseline run that `earlier` (results read from earlier run
 // tables) already holds, and returns those results in plan order: a rung added to an
-// earlier ensemble then costs its own runs only. A run is deterministic, so the same scene,
-// build, rule, seed, threads and overrides give the same numbers; a table does not record
-// the scene or the build, so the caller vouches for those. Matching: rule, kind, seed,
-// threads, overrides (in order) and dt (`dt`, the scene's, to 1e-12 relative). Throws
+// earlier ensemble then costs its own runs only (a failed run of a table is not taken). A
+// run is deterministic, so the same scene, build, rule, seed, threads and overrides give
+// the same numbers; a table does not record the scene or the build, so the caller vouches
+// for those. Matching: rule, kind, seed, threads, overrides (in order) and dt (`dt`, the
+// scene's, to 1e-12 relative). Throws
 // InputError when two rows of `earlier` match one baseline with different numbers.
 std::vector<BenchResult> take_earlier_baselines(BenchPlan& plan, const std::vector<BenchResult>& earlier, double dt);
 
