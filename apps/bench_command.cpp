@@ -191,9 +191,11 @@ void combine(const BenchOptions& o, const std::string& machine) {
     auto part = read_bench_table(f);
     all.insert(all.end(), part.begin(), part.end());
   }
+  const std::size_t rows_read = all.size();
+  all = without_repeats(all);  // a baseline in two tables (one of them written with --baselines) counts once
   const auto rows = summarise_ensemble(all);  // checks the pairing before anything is written
   write_summary(o.output, machine, rows);
-  fmt::print("summary of {} runs from {} tables: {}\n", all.size(), o.combine.size(), o.output);
+  fmt::print("summary of {} runs from {} tables ({} rows): {}\n", all.size(), o.combine.size(), rows_read, o.output);
 }
 
 // The table of the results (and the ensemble's summary, or the single runs' figure) next to it.

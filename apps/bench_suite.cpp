@@ -260,16 +260,29 @@ std::vector<BenchResult> read_bench_table(const std::filesystem::path& path) {
   return out;
 }
 
+bool same_measurements(const BenchResult& a, const BenchResult& b) {
+  return a.grains == b.grains && a.steps == b.steps && a.drag.value == b.drag.value && a.z.value == b.z.value &&
+         a.rho.value == b.rho.value && a.length.value == b.length.value && a.breaks.value == b.breaks.value;
+}
+
+std::vector<BenchResult> without_repeats(const std::vector<BenchResult>& results) {
+  std::vector<BenchResult> out;
+  for (const BenchResult& r : results) {
+    const auto same = std::find_if(out.begin(), out.end(), [&](const BenchResult& o) {
+      return o.variant.rule == r.variant.rule && o.variant.kind == r.variant.kind && o.variant.seed == r.variant.seed &&
+             o.variant.overrides == r.variant.overrides && o.failed() == r.failed() &&
+             (r.failed() ? o.failure == r.failure : same_measurements(o, r));
+    });
+    if (same == out.end()) out.push_back(r);
+  }
+  return out;
+}
+
 std::vector<BenchResult> take_earlier_baselines(BenchPlan& plan, const std::vector<BenchResult>& earlier, double dt) {
   const auto same_run = [dt](const BenchVariant& v, const BenchResult& e) {
     return v.is_baseline() && e.variant.is_baseline() && !e.failed() && e.variant.rule == v.rule && e.variant.kind == v.kind &&
            e.variant.seed == v.seed && e.variant.threads == v.threads && e.variant.overrides == v.overrides &&
            std::fabs(e.dt - dt) <= 1e-12 * dt;
-  };
-  // What the physics gave (the wall time of a run differs between runs of it).
-  const auto same_numbers = [](const BenchResult& a, const BenchResult& b) {
-    return a.grains == b.grains && a.steps == b.steps && a.drag.value == b.drag.value && a.z.value == b.z.value &&
-           a.rho.value == b.rho.value && a.length.value == b.length.value && a.breaks.value == b.breaks.value;
   };
   std::vector<BenchResult> taken;
   std::vector<BenchVariant> to_run;
@@ -277,7 +290,7 @@ std::vector<BenchResult> take_earlier_baselines(BenchPlan& plan, const std::vect
     const BenchResult* found = nullptr;
     for (const BenchResult& e : earlier) {
       if (!same_run(v, e)) continue;
-      if (found && !same_numbers(*found, e))
+      if (found && !same_measurements(*found, e))
         throw sim::InputError(fmt::format("--baselines: `{}` appears twice in the tables, with different numbers "
                                           "(<F_D> {} and {} N): tables of different scenes or builds",
                                           v.name(), found->drag.value, e.drag.value));

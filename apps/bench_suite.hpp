@@ -110,6 +110,15 @@ std::vector<EnsembleRow> summarise_ensemble(const std::vector<BenchResult>& resu
 // disjoint seed ranges run at once. Throws InputError naming the file and the row.
 std::vector<BenchResult> read_bench_table(const std::filesystem::path& path);
 
+// Whether two results of one run measured the same (grains, steps and every observable's
+// value; the wall time of a run differs from one run of it to the next).
+bool same_measurements(const BenchResult& a, const BenchResult& b);
+
+// `results` with each run that appears more than once (the same rule, kind, seed and
+// overrides, with the same measurements) kept once: tables written with --baselines repeat
+// the baselines they took. Runs that differ are all kept, for summarise_ensemble to refuse.
+std::vector<BenchResult> without_repeats(const std::vector<BenchResult>& results);
+
 // Takes out of `plan` every baseline run that `earlier` (results read from earlier run
 // tables) already holds, and returns those results in plan order: a rung added to an
 // earlier ensemble then costs its own runs only (a failed run of a table is not taken). A

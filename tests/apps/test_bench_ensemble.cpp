@@ -148,6 +148,25 @@ TEST(BenchEnsemble, EarlierBaselinesLeaveThePlanAndTheirNumbersAreKept) {
   EXPECT_EQ(apps::take_earlier_baselines(again, same, 4e-6).size(), 1u);
 }
 
+// --combine of tables that repeat a baseline (one written with --baselines): the same run
+// with the same measurements counts once, whatever its wall time; a run that measured
+// otherwise is kept twice, and the summary refuses it.
+TEST(BenchEnsemble, RepeatedRunsCountOnceUnlessTheyDiffer) {
+  std::vector<apps::BenchResult> rs{result("creep", "all skips", "all skips", 3, 0.2),
+                                    result("creep", "all skips, dt x2", "all skips", 3, 0.21)};
+  apps::BenchResult again = rs[0];
+  again.wall_seconds = 99.0;
+  rs.push_back(again);
+  const auto once = apps::without_repeats(rs);
+  ASSERT_EQ(once.size(), 2u);
+  EXPECT_EQ(apps::summarise_ensemble(once).front().comparison.pairs, 1u);
+  apps::BenchResult other = rs[0];
+  other.drag.value = 0.3;
+  rs.push_back(other);
+  EXPECT_EQ(apps::without_repeats(rs).size(), 3u);
+  EXPECT_THROW(apps::summarise_ensemble(apps::without_repeats(rs)), sim::InputError);
+}
+
 TEST(BenchEnsemble, SinglePlanReadsEveryRunAgainstItsRulesReference) {
   const apps::BenchPlan plan = apps::bench_plan(true, {"coulomb", "creep"}, 3.2e-6);
   // quick: reference, all skips, 2 threads (first rule only), x2, x4, auto.
