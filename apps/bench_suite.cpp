@@ -39,11 +39,11 @@ end = [0.0, 0.0]
 )";
 constexpr const char* kQuickScene = R"(
 [cell]
-width = 0.060
-height = 0.060
+width = 0.080
+height = 0.080
 [intruder]
 start = [-0.020, 0.0]
-end = [-0.004, 0.0]
+end = [-0.008, 0.0]
 )";
 
 // All skips off: the reference integrates every grain, rebuilds every step and builds a

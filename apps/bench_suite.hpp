@@ -62,7 +62,7 @@ struct BenchPlan {
   std::vector<BenchVariant> variants;
 };
 
-// The bench scenes: the full one (100 mm cell) and the quick one (60 mm).
+// The bench scenes: the full one (100 mm cell) and the quick one (80 mm).
 std::string bench_scene(bool quick);
 
 // What an ensemble compares, per seed and rule: "skips" (every skip off against the default
