@@ -217,21 +217,35 @@ void write_results(const BenchOptions& o, const std::string& machine, const std:
   }
 }
 
+// The runs of this bench and the baselines taken from earlier tables, in the order the plan
+// had before the baselines were taken out (`planned`).
+std::vector<BenchResult> in_plan_order(const std::vector<BenchVariant>& planned, const std::vector<BenchResult>& earlier,
+                                       const std::vector<BenchResult>& ran) {
+  std::vector<BenchResult> all;
+  for (const BenchVariant& v : planned)
+    for (const auto* part : {&earlier, &ran})
+      for (const BenchResult& r : *part)
+        if (r.variant.rule == v.rule && r.variant.kind == v.kind && r.variant.seed == v.seed) all.push_back(r);
+  return all;
+}
+
 // --finished: the table and summary of the runs an earlier attempt of the plan finished in
 // `work`, each with its baseline; nothing is run and the folder is left as it is.
 void summarise_finished(const BenchOptions& o, const std::string& machine, const std::filesystem::path& out,
-                        const BenchPlan& plan, const std::filesystem::path& work, const std::vector<BenchResult>& earlier) {
+                        const BenchPlan& plan, const std::filesystem::path& work, const std::vector<BenchVariant>& planned,
+                        const std::vector<BenchResult>& earlier) {
   // What it writes must be new: a summary of part of a bench never replaces a table.
   std::filesystem::path summary = out;
   summary.replace_filename(out.stem().string() + (o.seeds > 0 ? "-summary.csv" : ".png"));
   for (const auto& f : {out, summary})
     if (std::filesystem::exists(f)) throw sim::InputError(fmt::format("--finished: -o {}: {} exists; give a new file name", out.string(), f.string()));
-  const std::vector<BenchResult> results = finished_runs(plan, work, earlier);
-  if (results.empty())
+  const std::vector<BenchResult> there = finished_runs(plan, work, earlier);
+  if (there.empty())
     throw sim::InputError(fmt::format("--work-dir {}: no run there has finished together with its baseline yet",
                                       work.string()));
-  fmt::print("chainscope bench: {} of {} runs finished in {} (with their baselines); nothing is run\n", results.size(),
-             plan.variants.size() + earlier.size(), work.string());
+  fmt::print("chainscope bench: {} of {} runs finished in {} (with their baselines); nothing is run\n", there.size(),
+             plan.variants.size(), work.string());
+  const std::vector<BenchResult> results = in_plan_order(planned, earlier, there);
   print_header();
   for (const BenchResult& r : results) print_row(r, baseline_of(r, results));
   write_results(o, machine, out, results);
@@ -245,27 +259,17 @@ std::vector<BenchResult> take_baselines(const BenchOptions& o, BenchPlan& plan, 
     auto part = read_bench_table(f);
     tables.insert(tables.end(), part.begin(), part.end());
   }
-  const std::size_t planned = plan.variants.size();
-  std::vector<BenchResult> taken = take_earlier_baselines(plan, tables, dt);  // the rungs are always left to run
-  fmt::print("chainscope bench: {} of {} runs taken from the --baselines tables, not run again\n", taken.size(), planned);
-  return taken;
+  return take_earlier_baselines(plan, tables, dt);  // the rungs are always left to run
 }
 
-// The runs of this bench and the baselines taken from earlier tables, seed by seed (each
-// seed's baseline first). A taken baseline must be of the packing its seed's runs had here.
-std::vector<BenchResult> with_earlier_baselines(const std::vector<BenchResult>& ran, const std::vector<BenchResult>& earlier) {
-  std::vector<BenchResult> all = earlier;
-  all.insert(all.end(), ran.begin(), ran.end());
-  std::stable_sort(all.begin(), all.end(), [](const BenchResult& a, const BenchResult& b) {
-    return std::make_pair(a.variant.seed, !a.variant.is_baseline()) < std::make_pair(b.variant.seed, !b.variant.is_baseline());
-  });
+// A taken baseline must be of the packing its seed's runs start from here (checked on every
+// rank, before any run, so that all of them stop alike).
+void check_earlier_baselines(const std::vector<BenchResult>& earlier, const std::filesystem::path& work) {
   for (const BenchResult& e : earlier)
-    for (const BenchResult& r : ran)
-      if (r.variant.has_baseline(e.variant) && !r.failed() && r.grains != e.grains)
-        throw sim::RuntimeFailure(fmt::format("--baselines: `{}` from the tables has {} grains, its seed's runs here {}: "
-                                              "the tables are of another scene",
-                                              e.variant.name(), e.grains, r.grains));
-  return all;
+    if (const std::size_t n = packing_grains(work, e.variant.seed); n != e.grains)
+      throw sim::InputError(fmt::format("--baselines: `{}` from the tables has {} grains, the packing of its seed here {}: "
+                                        "the tables are of another scene",
+                                        e.variant.name(), e.grains, n));
 }
 
 void run(const BenchOptions& o) {
@@ -311,6 +315,7 @@ void run(const BenchOptions& o) {
     v.overrides.insert(v.overrides.end(), o.sets.begin(), o.sets.end());
     sim::load_scene_string(plan.scene_toml, plan.scene_origin, plan.scene_dir, v.overrides);
   }
+  const std::vector<BenchVariant> planned = plan.variants;
   const std::vector<BenchResult> earlier = take_baselines(o, plan, dt);
   const std::filesystem::path out =
       o.output.empty() ? std::filesystem::path("bench") / "results" /
@@ -343,7 +348,7 @@ void run(const BenchOptions& o) {
       throw sim::InputError(fmt::format("--finished: --work-dir {} holds no earlier attempt of this bench (no "
                                         "bench_plan.txt)",
                                         work.string()));
-    if (queue->is_root()) summarise_finished(o, machine, out, plan, work, earlier);
+    if (queue->is_root()) summarise_finished(o, machine, out, plan, work, planned, earlier);
     return;
   }
   if (!again && std::filesystem::exists(work) && !std::filesystem::is_empty(work))
@@ -360,7 +365,12 @@ void run(const BenchOptions& o) {
     fmt::print("chainscope bench: {} runs of the {} on {} process{} (work in {}{})\n", plan.variants.size(),
                plan.scene_origin, queue->size(), queue->size() == 1 ? "" : "es", work.string(),
                again ? ", an earlier attempt's: its finished runs are kept, killed ones resumed" : "");
+  if (queue->is_root() && !o.baselines.empty())
+    fmt::print("chainscope bench: {} of {} runs taken from the --baselines tables, not run again\n", earlier.size(),
+               planned.size());
   std::fflush(stdout);
+  write_packings(plan, work, *queue);
+  check_earlier_baselines(earlier, work);
   std::vector<BenchResult> done = earlier;
   bool first = true;
   const auto ran = run_bench(plan, work, *queue, [&](const BenchResult& r) {
@@ -370,12 +380,12 @@ void run(const BenchOptions& o) {
     print_row(r, baseline_of(r, done));
   });
   if (!queue->is_root()) return;
-  write_results(o, machine, out, with_earlier_baselines(ran, earlier));
+  write_results(o, machine, out, in_plan_order(planned, earlier, ran));
   const auto failed = std::count_if(ran.begin(), ran.end(), [](const BenchResult& r) { return r.failed(); });
   if (failed > 0)  // the tables are written; the work folder stays, with each failed run's files
     throw sim::RuntimeFailure(fmt::format("bench: {} of {} runs failed (the table's failure column; failed.txt in "
-                                          "their folders of {}); a run of the bench again tries them again",
-                                          failed, ran.size(), work.string()));
+                                          "their folders of {}); the same command with --work-dir {} tries them again",
+                                          failed, ran.size(), work.string(), work.string()));
   if (!o.keep) std::filesystem::remove_all(work);
 }
 

@@ -205,7 +205,7 @@ std::vector<EnsembleRow> summarise_ensemble(const std::vector<BenchResult>& resu
       if (!variant.empty()) row.comparison = compare_paired(b, x);
       const std::string name = o.name;
       if (name == "drag") row.bar = 0.02 * std::fabs(row.comparison.reference.value);
-      if (name == "z" || name == "rho") row.bar = 0.01;
+      if ((name == "z" || name == "rho") && !variant.empty()) row.bar = 0.01;  // no pairs: nothing to judge
       if (std::isfinite(row.bar)) {
         row.within = failed == 0 && std::fabs(row.comparison.difference.value) < row.bar;
         row.resolved = row.comparison.difference.stderr_ < 0.5 * row.bar;
@@ -261,8 +261,11 @@ std::vector<BenchResult> read_bench_table(const std::filesystem::path& path) {
 }
 
 bool same_measurements(const BenchResult& a, const BenchResult& b) {
-  return a.grains == b.grains && a.steps == b.steps && a.drag.value == b.drag.value && a.z.value == b.z.value &&
-         a.rho.value == b.rho.value && a.length.value == b.length.value && a.breaks.value == b.breaks.value;
+  // An observable a run could not measure (no chains: no length) is NaN in both.
+  const auto same = [](double x, double y) { return x == y || (std::isnan(x) && std::isnan(y)); };
+  return a.grains == b.grains && a.steps == b.steps && same(a.drag.value, b.drag.value) && same(a.z.value, b.z.value) &&
+         same(a.rho.value, b.rho.value) && same(a.length.value, b.length.value) &&
+         same(a.breaks.value, b.breaks.value);
 }
 
 std::vector<BenchResult> without_repeats(const std::vector<BenchResult>& results) {
@@ -468,10 +471,8 @@ std::string plan_fingerprint(const BenchPlan& plan) {
   return text;
 }
 
-std::vector<BenchResult> run_bench(const BenchPlan& plan, const std::filesystem::path& work_dir, WorkQueue& queue,
-                                   const std::function<void(const BenchResult&)>& on_result) {
+void write_packings(const BenchPlan& plan, const std::filesystem::path& work_dir, WorkQueue& queue) {
   std::filesystem::create_directories(work_dir);
-  // First every seed's packing, then the runs, each pass shared by the queue's processes.
   std::vector<std::uint64_t> seeds;
   for (const BenchVariant& v : plan.variants)
     if (std::find(seeds.begin(), seeds.end(), v.seed) == seeds.end()) seeds.push_back(v.seed);
@@ -481,8 +482,18 @@ std::vector<BenchResult> run_bench(const BenchPlan& plan, const std::filesystem:
     write_packing(plan, work_dir, seeds[k]);
     return std::string();
   });
+}
+
+std::size_t packing_grains(const std::filesystem::path& work_dir, std::uint64_t seed) {
+  return sim::read_grain_file(packing_file(work_dir, seed)).size();
+}
+
+std::vector<BenchResult> run_bench(const BenchPlan& plan, const std::filesystem::path& work_dir, WorkQueue& queue,
+                                   const std::function<void(const BenchResult&)>& on_result) {
+  // First every seed's packing (none left to write if the caller wrote them), then the runs.
+  write_packings(plan, work_dir, queue);
   // The runs longest first (grains x steps: the larger time steps last).
-  order.assign(plan.variants.size(), 0);
+  std::vector<std::size_t> order(plan.variants.size(), 0);
   std::iota(order.begin(), order.end(), std::size_t{0});
   std::vector<double> cost(order.size());
   for (std::size_t i = 0; i < order.size(); ++i)
@@ -496,8 +507,9 @@ std::vector<BenchResult> run_bench(const BenchPlan& plan, const std::filesystem:
       std::fflush(stdout);
       return measured_text(r);
     } catch (const sim::RuntimeFailure& e) {
-      // A run that blows up is a result of the bench (a time step too long, an overload):
-      // kept with its message, and the other runs go on. A rerun of the bench tries it again.
+      // A run that fails (a blow-up: a time step too long, an overload; or a full disk) is a
+      // result of the bench: kept with its message, and the other runs go on. A rerun of the
+      // bench in the same work folder tries it again.
       const std::filesystem::path dir = work_dir / fmt::format("run{:02}", i);
       std::filesystem::create_directories(dir);
       sim::write_whole_file(dir / kFailed, std::string(e.what()) + "\n");
@@ -517,13 +529,20 @@ std::vector<BenchResult> run_bench(const BenchPlan& plan, const std::filesystem:
 
 std::vector<BenchResult> finished_runs(const BenchPlan& plan, const std::filesystem::path& work_dir,
                                        const std::vector<BenchResult>& earlier) {
-  std::vector<BenchResult> finished = earlier;
+  std::vector<BenchResult> finished;
   for (std::size_t i = 0; i < plan.variants.size(); ++i) {
-    const std::filesystem::path file = work_dir / fmt::format("run{:02}", i) / kMeasured;
-    if (std::filesystem::exists(file)) finished.push_back(from_measured_text(plan.variants[i], sim::read_whole_file(file)));
+    const std::filesystem::path dir = work_dir / fmt::format("run{:02}", i);
+    if (std::filesystem::exists(dir / kMeasured)) {
+      finished.push_back(from_measured_text(plan.variants[i], sim::read_whole_file(dir / kMeasured)));
+    } else if (std::filesystem::exists(dir / kFailed)) {
+      std::string message = sim::read_whole_file(dir / kFailed);
+      while (!message.empty() && message.back() == '\n') message.pop_back();
+      finished.push_back(from_measured_text(plan.variants[i], kFailedPrefix + message));
+    }
   }
   const auto has_baseline = [&](const BenchResult& r) {
-    return std::any_of(finished.begin(), finished.end(), [&](const BenchResult& b) { return r.variant.has_baseline(b.variant); });
+    const auto is_its = [&](const BenchResult& b) { return r.variant.has_baseline(b.variant); };
+    return std::any_of(finished.begin(), finished.end(), is_its) || std::any_of(earlier.begin(), earlier.end(), is_its);
   };
   std::vector<BenchResult> paired;
   for (const BenchResult& r : finished)

@@ -133,6 +133,12 @@ std::vector<BenchResult> take_earlier_baselines(BenchPlan& plan, const std::vect
 // bench wrote the same text in its work folder.
 std::string plan_fingerprint(const BenchPlan& plan);
 
+// Writes each seed's relaxed packing into `work_dir` (created), shared by the processes of
+// `queue`; a packing an earlier attempt wrote is kept. run_bench calls it first.
+void write_packings(const BenchPlan& plan, const std::filesystem::path& work_dir, WorkQueue& queue);
+// The number of grains of a seed's packing that write_packings wrote.
+std::size_t packing_grains(const std::filesystem::path& work_dir, std::uint64_t seed);
+
 // Runs every variant in `work_dir` (created; run files and reports go there; under MPI a
 // folder every rank sees), the longest first, shared by the processes of `queue`
 // (apps/work_queue.hpp). A folder of an earlier attempt of the same plan is taken up where
@@ -144,9 +150,9 @@ std::vector<BenchResult> run_bench(const BenchPlan& plan, const std::filesystem:
                                    const std::function<void(const BenchResult&)>& on_result);
 
 // What a stopped attempt of the plan in `work_dir` has measured: the results of the runs that
-// finished there (their run<i>/measured.txt), in plan order, without those whose baseline
-// has not finished; a baseline in `earlier` (take_earlier_baselines) counts as finished.
-// Runs nothing.
+// finished there (their run<i>/measured.txt) or failed (run<i>/failed.txt), in plan order,
+// without those whose baseline has not finished; a baseline in `earlier`
+// (take_earlier_baselines) counts as finished but is not returned. Runs nothing.
 std::vector<BenchResult> finished_runs(const BenchPlan& plan, const std::filesystem::path& work_dir,
                                        const std::vector<BenchResult>& earlier = {});
 

@@ -99,7 +99,7 @@ void print_plan(const SimulateOptions& o, const sim::Scene& scene, const sim::Pr
   const char* chosen = scene.run.dt ? ""
                        : limited    ? " (auto: the largest the dt ladder vouches for under this basal rule, "
                                       "docs/physics.md, section 7)"
-                                    : " (auto)";
+                                    : " (auto: the stability choice, run.dt_safety times the smallest Rayleigh time)";
   fmt::print("time step: {:.4g} s{} (smallest Rayleigh time {:.4g} s); {} steps, {} threads\n", info.dt, chosen,
              simulation.rayleigh_time(), simulation.total_steps(), simulation.threads());
   warn_before_run(scene, simulation);

@@ -89,5 +89,21 @@ TEST(BenchCli, ARunThatBlowsUpIsKeptAsFailedAndTheOthersGoOn) {
   ASSERT_EQ(back.size(), 6u);
   EXPECT_TRUE(back[2].failed());
   EXPECT_FALSE(back[1].failed());
+
+  // Its baselines taken by a bench of another scene (a wider cell: other packings) are
+  // refused before any run, naming the option.
+  {
+    std::ofstream f(dir / "wider.toml");
+    f << "[cell]\nwidth = 0.050\nheight = 0.040\n[intruder]\nstart = [-0.012, 0.0]\nend = [-0.004, 0.0]\n"
+         "diameter = 0.008\n[run]\ndt = 6e-5\nduration = 0.1\n";
+  }
+  const chainscope::test::CliResult other = chainscope::test::run_chainscope(
+      "bench --scene wider.toml --seeds 2 --compare dt --rung x2 --baselines out.csv --work-dir work2 -o other.csv", dir,
+      dir);
+  EXPECT_EQ(other.exit_code, 1) << other.err;
+  EXPECT_NE(other.err.find("--baselines: `creep: all skips, seed 1` from the tables has 77 grains"), std::string::npos)
+      << other.err;
+  EXPECT_FALSE(fs::exists(dir / "other.csv"));
+  EXPECT_FALSE(fs::exists(dir / "work2" / "run00"));  // nothing ran
   fs::remove_all(dir);
 }
