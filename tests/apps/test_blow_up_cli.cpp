@@ -95,6 +95,9 @@ TEST_F(BlowUp, CreepStepsTheLadderDoesNotVouchForAreWarnedAbout) {
   EXPECT_EQ(chosen.err.find("warning"), std::string::npos) << chosen.err;
   EXPECT_NE(chosen.out.find("time step: 1.28e-05 s (auto: the largest the dt ladder vouches for"), std::string::npos)
       << chosen.out;
+  const auto stable = run("simulate " + scene + " --set basal.rule=coulomb --set run.dt=auto -o " + path("g.h5"));
+  EXPECT_EQ(stable.exit_code, 0) << stable.err;
+  EXPECT_NE(stable.out.find("time step: 1.997e-05 s (auto: the stability choice"), std::string::npos) << stable.out;
 }
 
 }  // namespace
