@@ -186,11 +186,7 @@ void combine(const BenchOptions& o, const std::string& machine) {
   if (o.output.empty()) throw sim::InputError("--combine: give the summary's file name with -o SUMMARY.csv");
   if (std::filesystem::exists(o.output))
     throw sim::InputError(fmt::format("-o {}: exists; give a new file name", o.output));
-  std::vector<BenchResult> all;
-  for (const auto& f : o.combine) {
-    auto part = read_bench_table(f);
-    all.insert(all.end(), part.begin(), part.end());
-  }
+  std::vector<BenchResult> all = read_bench_tables(o.combine);
   const std::size_t rows_read = all.size();
   all = without_repeats(all);  // a baseline in two tables (one of them written with --baselines) counts once
   const auto rows = summarise_ensemble(all);  // checks the pairing before anything is written
@@ -225,7 +221,7 @@ std::vector<BenchResult> in_plan_order(const std::vector<BenchVariant>& planned,
   for (const BenchVariant& v : planned)
     for (const auto* part : {&earlier, &ran})
       for (const BenchResult& r : *part)
-        if (r.variant.rule == v.rule && r.variant.kind == v.kind && r.variant.seed == v.seed) all.push_back(r);
+        if (r.variant.is_run(v)) all.push_back(r);
   return all;
 }
 
@@ -254,12 +250,7 @@ void summarise_finished(const BenchOptions& o, const std::string& machine, const
 // --baselines: the plan's baseline runs that the given tables hold, taken out of the plan.
 std::vector<BenchResult> take_baselines(const BenchOptions& o, BenchPlan& plan, double dt) {
   if (o.baselines.empty()) return {};
-  std::vector<BenchResult> tables;
-  for (const auto& f : o.baselines) {
-    auto part = read_bench_table(f);
-    tables.insert(tables.end(), part.begin(), part.end());
-  }
-  return take_earlier_baselines(plan, tables, dt);  // the rungs are always left to run
+  return take_earlier_baselines(plan, read_bench_tables(o.baselines), dt);  // the rungs are always left to run
 }
 
 // A taken baseline must be of the packing its seed's runs start from here (checked on every

@@ -260,6 +260,15 @@ std::vector<BenchResult> read_bench_table(const std::filesystem::path& path) {
   return out;
 }
 
+std::vector<BenchResult> read_bench_tables(const std::vector<std::string>& paths) {
+  std::vector<BenchResult> all;
+  for (const auto& f : paths) {
+    auto part = read_bench_table(f);
+    all.insert(all.end(), part.begin(), part.end());
+  }
+  return all;
+}
+
 bool same_measurements(const BenchResult& a, const BenchResult& b) {
   // An observable a run could not measure (no chains: no length) is NaN in both.
   const auto same = [](double x, double y) { return x == y || (std::isnan(x) && std::isnan(y)); };
@@ -272,8 +281,7 @@ std::vector<BenchResult> without_repeats(const std::vector<BenchResult>& results
   std::vector<BenchResult> out;
   for (const BenchResult& r : results) {
     const auto same = std::find_if(out.begin(), out.end(), [&](const BenchResult& o) {
-      return o.variant.rule == r.variant.rule && o.variant.kind == r.variant.kind && o.variant.seed == r.variant.seed &&
-             o.variant.overrides == r.variant.overrides && o.failed() == r.failed() &&
+      return o.variant.is_run(r.variant) && o.variant.overrides == r.variant.overrides && o.failed() == r.failed() &&
              (r.failed() ? o.failure == r.failure : same_measurements(o, r));
     });
     if (same == out.end()) out.push_back(r);
@@ -283,8 +291,7 @@ std::vector<BenchResult> without_repeats(const std::vector<BenchResult>& results
 
 std::vector<BenchResult> take_earlier_baselines(BenchPlan& plan, const std::vector<BenchResult>& earlier, double dt) {
   const auto same_run = [dt](const BenchVariant& v, const BenchResult& e) {
-    return v.is_baseline() && e.variant.is_baseline() && !e.failed() && e.variant.rule == v.rule && e.variant.kind == v.kind &&
-           e.variant.seed == v.seed && e.variant.threads == v.threads && e.variant.overrides == v.overrides &&
+    return v.is_baseline() && e.variant.is_baseline() && !e.failed() && e.variant.is_run(v) && e.variant.threads == v.threads && e.variant.overrides == v.overrides &&
            std::fabs(e.dt - dt) <= 1e-12 * dt;
   };
   std::vector<BenchResult> taken;

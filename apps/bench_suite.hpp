@@ -35,6 +35,8 @@ struct BenchVariant {
   bool is_baseline() const { return kind == baseline_kind; }
   // Whether `b` is the run this one's errors are read against: same rule and seed, its baseline kind.
   bool has_baseline(const BenchVariant& b) const { return b.rule == rule && b.seed == seed && b.kind == baseline_kind; }
+  // Whether `b` is the same run of a plan: rule, kind and seed (a plan holds each once).
+  bool is_run(const BenchVariant& b) const { return b.rule == rule && b.kind == kind && b.seed == seed; }
   std::string name() const;  // rule, kind and seed
 };
 
@@ -109,6 +111,8 @@ std::vector<EnsembleRow> summarise_ensemble(const std::vector<BenchResult>& resu
 // The results of earlier ensembles from their run tables (bench's --seeds CSV), to combine
 // disjoint seed ranges run at once. Throws InputError naming the file and the row.
 std::vector<BenchResult> read_bench_table(const std::filesystem::path& path);
+// The results of several run tables, one after the other.
+std::vector<BenchResult> read_bench_tables(const std::vector<std::string>& paths);
 
 // Whether two results of one run measured the same (grains, steps and every observable's
 // value; the wall time of a run differs from one run of it to the next).

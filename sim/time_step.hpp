@@ -38,8 +38,9 @@ inline constexpr double kCreepVouchedSteps = 4.0;
 // The largest time step the dt ladder vouches for under the scene's basal rule
 // (docs/physics.md, section 7): under "creep" with basal friction on, creep_time with the
 // crossing "step" and kCreepVouchedSteps creep times with "path"; no limit (infinity) under
-// "coulomb", inside its bars at every rung up to the stability choice, and under "stop",
-// whose drag depends on the time step by design.
+// "coulomb", whose floor has no time scale of its own (its ladder does not vouch for the
+// stability choice either: ROI Z 0.011 low there), and under "stop", whose drag depends on
+// the time step by design.
 inline double vouched_time_step(const Scene& scene) {
   const auto& b = scene.basal;
   if (b.rule != BasalRule::kCreep || !(b.scale > 0.0) || !(b.creep_time > 0.0))
